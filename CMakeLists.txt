@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(surfsph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O3 without -ffast-math: results must not depend on the thread count, and NaN checks must work.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+
+option(SURFSPH_OPENMP "Build with OpenMP" ON)
+option(SURFSPH_TESTS "Build the tests" ON)
+
+# Every dependency comes from Debian's packages (see README.md).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+if(SURFSPH_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(grid)
+add_subdirectory(sph)
+add_subdirectory(coupling)
+add_subdirectory(analysis)
+add_subdirectory(cases)
+add_subdirectory(viz)
+add_subdirectory(app)
+add_subdirectory(bench)
+if(SURFSPH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

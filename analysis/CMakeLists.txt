@@ -1,0 +1,4 @@
+# analysis: measurements from runs (reference comparisons now; wave and turbulence
+# statistics and spectra with later issues). Uses grid only.
+add_library(surfsph_analysis STATIC series.cpp)
+target_link_libraries(surfsph_analysis PUBLIC surfsph_grid)

@@ -1,0 +1,61 @@
+#include "analysis/series.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace surfsph::analysis {
+
+Series read_csv_series(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  Series s;
+  std::string line;
+  int lineno = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream ls(line);
+    double t, y;
+    if (!(ls >> t >> y)) {
+      if (!header_seen && s.t.empty()) { header_seen = true; continue; }
+      throw std::runtime_error(file.string() + ": line " + std::to_string(lineno) + ": expected two numbers");
+    }
+    if (!s.t.empty() && t < s.t.back()) throw std::runtime_error(file.string() + ": line " + std::to_string(lineno) + ": t decreases");
+    s.t.push_back(t);
+    s.y.push_back(y);
+  }
+  if (s.t.empty()) throw std::runtime_error(file.string() + ": no data");
+  return s;
+}
+
+double interpolate(const Series& s, double t) {
+  if (s.t.empty()) throw std::invalid_argument("interpolate: empty series");
+  if (t <= s.t.front()) return s.y.front();
+  if (t >= s.t.back()) return s.y.back();
+  const auto it = std::upper_bound(s.t.begin(), s.t.end(), t);
+  const std::size_t i = static_cast<std::size_t>(it - s.t.begin());
+  const double f = (t - s.t[i - 1]) / (s.t[i] - s.t[i - 1]);
+  return s.y[i - 1] + f * (s.y[i] - s.y[i - 1]);
+}
+
+Misfit rms_misfit(const Series& ref, const Series& sim, double t_max) {
+  Misfit m;
+  if (sim.t.empty()) return m;
+  double sum = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const double t = ref.t[k];
+    if (t > t_max || t < sim.t.front() || t > sim.t.back()) continue;
+    const double d = interpolate(sim, t) - ref.y[k];
+    sum += d * d;
+    ++m.points;
+  }
+  m.rms = m.points ? std::sqrt(sum / m.points) : 0.0;
+  return m;
+}
+
+}  // namespace surfsph::analysis

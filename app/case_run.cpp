@@ -1,0 +1,177 @@
+#include "app/case_run.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "cases/geometry.hpp"
+#include "viz/particle_vtu.hpp"
+
+namespace surfsph::app {
+
+namespace {
+double now_s() {
+  using clk = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clk::now().time_since_epoch()).count();
+}
+double bed_min(const cases::Geometry& g) {
+  double z = g.bed.front()[1];
+  for (const auto& p : g.bed) z = std::min(z, p[1]);
+  return z;
+}
+}  // namespace
+
+CaseEstimate estimate(const cases::CaseConfig& c) {
+  const cases::Scene scene = cases::build_scene(c);
+  CaseEstimate e;
+  e.fluid = scene.fluid;
+  e.walls = scene.walls;
+  e.h = c.solver.h;
+  e.c0 = c.solver.c0;
+  // at rest: the acoustic limit h/c0 or the gravity limit sqrt(h/g)
+  const double dt_f = c.solver.g > 0 ? std::sqrt(c.solver.h / c.solver.g) : 1e30;
+  e.dt = c.solver.fixed_dt > 0 ? c.solver.fixed_dt : c.solver.cfl * std::min(dt_f, c.solver.h / c.solver.c0);
+  e.steps = std::ceil(c.t_end / e.dt);
+  e.force_evaluations = 2.0 * e.steps * double(e.fluid + e.walls);
+  return e;
+}
+
+CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {}
+
+void CaseRun::set_up() {
+#ifdef _OPENMP
+  if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
+#endif
+  cases::Scene scene = cases::build_scene(cfg_);
+  sim_ = std::make_unique<sph::Simulation>(cfg_.solver, std::move(scene.particles), scene.box);
+  if (!opt_.out_dir.empty()) {
+    std::filesystem::create_directories(opt_.out_dir);
+    if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
+  }
+}
+
+void CaseRun::write_output() {
+  if (pvd_) {
+    const bool vort = std::find(cfg_.output.particle_fields.begin(), cfg_.output.particle_fields.end(), "vorticity") !=
+                      cfg_.output.particle_fields.end();
+    if (vort) sim_->vorticity(vorticity_);
+    char name[64];
+    std::snprintf(name, sizeof name, "particles_%05d.vtu", output_index_);
+    std::filesystem::create_directories(opt_.out_dir / "particles");
+    viz::write_particles_vtu(opt_.out_dir / "particles" / name, sim_->particles(), sim_->eos(), sim_->time(),
+                             {cfg_.output.particle_fields, vort ? &vorticity_ : nullptr});
+    pvd_->add(sim_->time(), std::string("particles/") + name);
+  }
+  ++output_index_;
+  next_output_ = output_index_ * cfg_.output_interval;
+}
+
+void CaseRun::record_front() {
+  double x_front = -1e300;
+  const sph::Particles& P = sim_->particles();
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) x_front = std::max(x_front, P.x[a]);
+  front_.t.push_back(sim_->time());
+  front_.y.push_back(x_front);
+  next_front_ = front_.t.size() * cfg_.output.front_interval;
+}
+
+void CaseRun::report_progress(double wall_s, bool final) {
+  if (!opt_.progress) return;
+  const double t = sim_->time(), frac = std::min(1.0, t / cfg_.t_end);
+  const double eta = frac > 0 ? wall_s * (1 - frac) / frac : 0;
+  if (isatty(fileno(stderr))) {
+    std::fprintf(stderr, "\r  t = %8.4f / %.4f s  step %9lld  dt = %.2e s  wall %7.1f s  ETA %7.1f s ", t, cfg_.t_end,
+                 static_cast<long long>(sim_->steps()), sim_->last_dt(), wall_s, eta);
+    if (final) std::fprintf(stderr, "\n");
+  } else if (final || wall_s >= next_log_wall_) {
+    std::fprintf(stderr, "[surfsph] t=%.4f/%.4f s step=%lld dt=%.3e s wall=%.1f s eta=%.1f s\n", t, cfg_.t_end,
+                 static_cast<long long>(sim_->steps()), sim_->last_dt(), wall_s, eta);
+    next_log_wall_ = wall_s + 10.0;
+  }
+  std::fflush(stderr);
+}
+
+RunResult CaseRun::run() {
+  set_up();
+  RunResult r;
+  r.start = sim_->diagnostics(bed_min(cfg_.geometry));
+  const std::size_t n_total = sim_->particles().size();
+  r.walls = sim_->particles().count(sph::Kind::wall);
+  r.fluid = n_total - r.walls;
+  write_output();
+  if (cfg_.output.front_interval > 0) record_front();
+
+  const double t0 = now_s();
+  double last_progress = 0;
+  while (sim_->time() < cfg_.t_end - 1e-12) {
+    sim_->step();
+    if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
+    if (sim_->time() >= next_output_ - 1e-12) {
+      outside_max_ = std::max(outside_max_, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
+      write_output();
+    }
+    const double wall = now_s() - t0;
+    if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
+  }
+  r.wall_s = now_s() - t0;
+  report_progress(r.wall_s, true);
+
+  r.end = sim_->diagnostics(bed_min(cfg_.geometry));
+  r.steps = sim_->steps();
+  r.force_evaluations = sim_->force_evaluations();
+  r.particles = n_total;
+  r.lost = r.end.lost;
+  r.outside_tank_max = std::max(outside_max_, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
+#ifdef _OPENMP
+  r.threads = omp_get_max_threads();
+#endif
+  r.mass_drift = (r.end.mass - r.start.mass) / r.start.mass;
+  r.energy_drift = (r.end.total() - r.start.total()) / std::max(1e-300, std::abs(r.start.total()));
+  r.front = front_;
+  if (!opt_.out_dir.empty()) write_summary(r);
+  return r;
+}
+
+void CaseRun::write_summary(const RunResult& r) const {
+  nlohmann::json j;
+  j["case"] = cfg_.name;
+  j["case_file"] = std::filesystem::absolute(cfg_.file).string();
+  j["scheme"] = sim_->scheme().description();
+  j["t_end_s"] = sim_->time();
+  j["wall_time_s"] = r.wall_s;
+  j["steps"] = r.steps;
+  j["force_evaluations_per_step"] = 2;
+  j["particles"] = {{"fluid", r.fluid}, {"walls", r.walls}, {"total", r.particles}};
+  j["particle_steps_per_s"] = r.particle_steps_per_s();
+  j["force_evaluations_per_s"] = r.force_evaluations_per_s();
+  j["threads"] = r.threads;
+  j["mass_drift"] = r.mass_drift;
+  j["energy"] = {{"start_J_per_m", r.start.total()}, {"end_J_per_m", r.end.total()}, {"drift", r.energy_drift},
+                 {"kinetic_end_J_per_m", r.end.kinetic}};
+  j["particles_lost"] = r.lost;
+  j["fluid_outside_tank_max"] = r.outside_tank_max;
+  j["max_speed_end_m_per_s"] = r.end.u_max;
+  if (!r.front.t.empty()) {
+    std::string csv = "t_s,x_front_m\n";
+    char line[96];
+    for (std::size_t k = 0; k < r.front.size(); ++k) {
+      std::snprintf(line, sizeof line, "%.6f,%.6f\n", r.front.t[k], r.front.y[k]);
+      csv += line;
+    }
+    viz::write_atomically(opt_.out_dir / "front.csv", csv);
+    j["front_file"] = "front.csv";
+  }
+  if (pvd_) j["particles_pvd"] = "particles.pvd";
+  viz::write_atomically(opt_.out_dir / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace surfsph::app

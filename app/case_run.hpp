@@ -1,0 +1,67 @@
+#pragma once
+// app/: wires the layers into the `surfsph` program. CaseRun is one run of a case; its
+// run() reads top to bottom: set up, step, output, summary.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "analysis/series.hpp"
+#include "cases/case_config.hpp"
+#include "sph/simulation.hpp"
+#include "viz/pvd_collection.hpp"
+
+namespace surfsph::app {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: no files at all (tests, benchmarks)
+  int threads = 0;                // 0: OpenMP's default
+  bool progress = true;
+};
+
+struct RunResult {
+  double wall_s = 0;
+  std::int64_t steps = 0, force_evaluations = 0;
+  std::size_t particles = 0, fluid = 0, walls = 0, lost = 0, outside_tank_max = 0;
+  int threads = 1;
+  double mass_drift = 0, energy_drift = 0;
+  sph::Diagnostics start, end;
+  analysis::Series front;  // t, max x of the fluid (if the case records it)
+  double force_evaluations_per_s() const { return wall_s > 0 ? double(fluid + walls) * force_evaluations / wall_s : 0; }
+  double particle_steps_per_s() const { return wall_s > 0 ? double(fluid + walls) * steps / wall_s : 0; }
+};
+
+// Particle counts and the expected cost of a case, without running it.
+struct CaseEstimate {
+  std::size_t fluid = 0, walls = 0;
+  double h = 0, c0 = 0, dt = 0;
+  double steps = 0, force_evaluations = 0;
+};
+CaseEstimate estimate(const cases::CaseConfig& c);
+
+class CaseRun {
+ public:
+  CaseRun(cases::CaseConfig cfg, RunOptions opt);
+  RunResult run();
+  const sph::Simulation& simulation() const { return *sim_; }
+
+ private:
+  void set_up();
+  void write_output();
+  void record_front();
+  void report_progress(double wall_s, bool final);
+  void write_summary(const RunResult& r) const;
+
+  cases::CaseConfig cfg_;
+  RunOptions opt_;
+  std::unique_ptr<sph::Simulation> sim_;
+  std::optional<viz::PvdCollection> pvd_;
+  int output_index_ = 0;
+  double next_output_ = 0, next_front_ = 0, next_log_wall_ = 0;
+  std::size_t outside_max_ = 0;
+  analysis::Series front_;
+  std::vector<double> vorticity_;
+};
+
+}  // namespace surfsph::app

@@ -1,0 +1,77 @@
+// surfsph: the command-line program.
+//   surfsph run CASE.toml [--out DIR] [--threads N]
+//   surfsph check CASE.toml
+// Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/case_run.hpp"
+#include "cases/case_config.hpp"
+
+using namespace surfsph;
+
+namespace {
+
+int cmd_check(const std::string& file) {
+  const cases::CaseConfig c = cases::load_case(file);
+  const app::CaseEstimate e = app::estimate(c);
+  std::printf("case %s (%s): valid\n", c.name.c_str(), file.c_str());
+  if (!c.description.empty()) std::printf("  %s\n", c.description.c_str());
+  std::printf("  particles      %zu fluid + %zu wall = %zu\n", e.fluid, e.walls, e.fluid + e.walls);
+  std::printf("  dx             %.6g m, h = %.6g m (h/dx = %.4g), kernel support %.6g m\n", c.solver.dx, e.h, e.h / c.solver.dx, 2 * e.h);
+  std::printf("  c0             %.6g m/s\n", e.c0);
+  std::printf("  time step      %.4g s at rest (CFL %.3g; the variable step shrinks as the flow speeds up)\n", e.dt, c.solver.cfl);
+  std::printf("  cost           >= %.4g steps to t_end = %.4g s, %.4g force evaluations\n", e.steps, c.t_end, e.force_evaluations);
+  const double rate = 3.0e6;  // force evaluations per second on 2 cores, from bench/ (README)
+  std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
+  return 0;
+}
+
+int cmd_run(const std::string& file, std::string out, int threads) {
+  cases::CaseConfig c = cases::load_case(file);  // throws before anything is written
+  if (out.empty()) out = (std::filesystem::path("runs") / c.name).string();
+  if (threads < 0) throw cases::CaseError("--threads: must be >= 0");
+  app::RunOptions opt{out, threads, true};
+  std::fprintf(stderr, "[surfsph] running %s -> %s\n", c.name.c_str(), out.c_str());
+  app::CaseRun run(std::move(c), opt);
+  const app::RunResult r = run.run();
+  std::printf("done: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",
+              static_cast<long long>(r.steps), r.wall_s, r.force_evaluations_per_s(), r.threads, r.mass_drift,
+              r.energy_drift, r.lost);
+  std::printf("outputs in %s (summary.json, particles.pvd)\n", std::filesystem::absolute(out).c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"surfsph: 2-D SPH of waves breaking on beaches, with Eulerian surf-zone statistics"};
+  cli.require_subcommand(1);
+  std::string run_file, check_file, out;
+  int threads = 0;
+  CLI::App* run = cli.add_subcommand("run", "Run a case file");
+  run->add_option("case", run_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out,-o", out, "Output folder (default: runs/<case name>)");
+  run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  CLI::App* check = cli.add_subcommand("check", "Validate a case file and print its size and expected cost");
+  check->add_option("case", check_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (*check) return cmd_check(check_file);
+    return cmd_run(run_file, out, threads);
+  } catch (const cases::CaseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

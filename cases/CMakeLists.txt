@@ -1,0 +1,3 @@
+# cases: case files (TOML) and the particle set-up they describe.
+add_library(surfsph_cases STATIC case_config.cpp geometry.cpp)
+target_link_libraries(surfsph_cases PUBLIC surfsph_sph toml11::toml11)

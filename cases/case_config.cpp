@@ -1,0 +1,315 @@
+#include "cases/case_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <toml.hpp>
+
+namespace surfsph::cases {
+
+namespace {
+
+std::string describe(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// One TOML table of the case file. Every key read is remembered, so finish() can reject
+// the ones nobody asked for (typos must not pass silently).
+class Section {
+ public:
+  Section(const toml::value* v, std::string path, std::string file) : v_(v), path_(std::move(path)), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    std::string where = file_ + ": ";
+    const std::string full = key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
+    if (const toml::value* e = find(key)) {
+      const auto line = e->location().line();
+      if (line > 0) where += "line " + std::to_string(line) + ": ";
+    }
+    throw CaseError(where + "key '" + full + "': " + reason);
+  }
+
+  bool has(const std::string& key) const { return find(key) != nullptr; }
+
+  double number(const std::string& key, std::optional<double> def = std::nullopt) {
+    const toml::value* e = take(key);
+    if (!e) {
+      if (!def) fail(key, "missing (a number is required)");
+      return *def;
+    }
+    if (e->is_floating()) return e->as_floating();
+    if (e->is_integer()) return static_cast<double>(e->as_integer());
+    fail(key, "must be a number, not " + type_name(*e));
+  }
+  double positive(const std::string& key, std::optional<double> def = std::nullopt) {
+    const double v = number(key, def);
+    if (!(v > 0) || !std::isfinite(v)) fail(key, "must be > 0 (got " + describe(v) + ")");
+    return v;
+  }
+  double in_range(const std::string& key, double lo, double hi, std::optional<double> def, bool open_hi = false) {
+    const double v = number(key, def);
+    if (!(v >= lo) || !(open_hi ? v < hi : v <= hi))
+      fail(key, "must be in [" + describe(lo) + ", " + describe(hi) + (open_hi ? ")" : "]") + " (got " + describe(v) + ")");
+    return v;
+  }
+  long integer(const std::string& key, long lo, long hi, long def) {
+    const toml::value* e = take(key);
+    if (!e) return def;
+    if (!e->is_integer()) fail(key, "must be an integer, not " + type_name(*e));
+    const long v = static_cast<long>(e->as_integer());
+    if (v < lo || v > hi) fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " + std::to_string(v) + ")");
+    return v;
+  }
+  bool boolean(const std::string& key, bool def) {
+    const toml::value* e = take(key);
+    if (!e) return def;
+    if (!e->is_boolean()) fail(key, "must be true or false, not " + type_name(*e));
+    return e->as_boolean();
+  }
+  std::string string(const std::string& key, const std::string& def) {
+    const toml::value* e = take(key);
+    if (!e) return def;
+    if (!e->is_string()) fail(key, "must be a string, not " + type_name(*e));
+    return e->as_string().str;
+  }
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& def) {
+    const std::string v = string(key, def);
+    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+      fail(key, "must be one of " + list + " (got \"" + v + "\")");
+    }
+    return v;
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t count) {
+    const toml::value* e = take(key);
+    if (!e) fail(key, "missing (an array of " + std::to_string(count) + " numbers is required)");
+    return numbers_of(*e, key, count);
+  }
+  std::vector<double> numbers_of(const toml::value& e, const std::string& key, std::size_t count) const {
+    if (!e.is_array()) fail(key, "must be an array of numbers, not " + type_name(e));
+    std::vector<double> out;
+    for (const auto& x : e.as_array()) {
+      if (x.is_floating()) out.push_back(x.as_floating());
+      else if (x.is_integer()) out.push_back(static_cast<double>(x.as_integer()));
+      else fail(key, "must hold numbers only");
+    }
+    if (count && out.size() != count) fail(key, "must hold exactly " + std::to_string(count) + " numbers (got " + std::to_string(out.size()) + ")");
+    return out;
+  }
+  const toml::value* raw(const std::string& key) { return take(key); }
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& def) {
+    const toml::value* e = take(key);
+    if (!e) return def;
+    if (!e->is_array()) fail(key, "must be an array of strings, not " + type_name(*e));
+    std::vector<std::string> out;
+    for (const auto& x : e->as_array()) {
+      if (!x.is_string()) fail(key, "must hold strings only");
+      out.push_back(x.as_string().str);
+    }
+    return out;
+  }
+  // A sub-table (empty if absent).
+  Section table(const std::string& key) {
+    const toml::value* e = take(key);
+    if (e && !e->is_table()) fail(key, "must be a table, not " + type_name(*e));
+    return Section(e, path_.empty() ? key : path_ + "." + key, file_);
+  }
+  // An array of tables ([[key]]).
+  std::vector<Section> tables(const std::string& key) {
+    const toml::value* e = take(key);
+    std::vector<Section> out;
+    if (!e) return out;
+    if (!e->is_array()) fail(key, "must be an array of tables ([[" + key + "]])");
+    int i = 0;
+    for (const auto& x : e->as_array()) {
+      const std::string p = (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(i++) + "]";
+      if (!x.is_table()) Section(nullptr, p, file_).fail("", "must be a table");
+      out.emplace_back(&x, p, file_);
+    }
+    return out;
+  }
+  void finish() const {
+    if (!v_) return;
+    for (const auto& [k, val] : v_->as_table())
+      if (!used_.count(k)) fail(k, "unknown key");
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  static std::string type_name(const toml::value& v) {
+    std::ostringstream s;
+    s << v.type();
+    return s.str();
+  }
+  const toml::value* find(const std::string& key) const {
+    if (!v_ || key.empty()) return nullptr;
+    const auto& t = v_->as_table();
+    const auto it = t.find(key);
+    return it == t.end() ? nullptr : &it->second;
+  }
+  const toml::value* take(const std::string& key) {
+    used_.insert(key);
+    return find(key);
+  }
+  const toml::value* v_;
+  std::string path_, file_;
+  std::set<std::string> used_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& known_particle_fields() {
+  static const std::vector<std::string> f{"velocity", "density", "pressure", "type", "vorticity", "mass", "id"};
+  return f;
+}
+
+double Geometry::bed_z(double x) const {
+  if (bed.empty()) return 0.0;
+  if (x <= bed.front()[0]) return bed.front()[1];
+  for (std::size_t i = 1; i < bed.size(); ++i)
+    if (x <= bed[i][0]) {
+      const double t = (x - bed[i - 1][0]) / (bed[i][0] - bed[i - 1][0]);
+      return bed[i - 1][1] + t * (bed[i][1] - bed[i - 1][1]);
+    }
+  return bed.back()[1];
+}
+
+CaseConfig load_case(const std::filesystem::path& file) {
+  const std::string fname = file.string();
+  if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");
+  toml::value root;
+  try {
+    root = toml::parse(fname);
+  } catch (const std::exception& e) {
+    throw CaseError(fname + ": not a valid TOML file:\n" + e.what());
+  }
+  CaseConfig c;
+  c.file = file;
+  Section top(&root, "", fname);
+
+  {
+    Section s = top.table("case");
+    c.name = s.string("name", file.stem().string());
+    c.description = s.string("description", "");
+    if (c.name.empty() || c.name.find('/') != std::string::npos) s.fail("name", "must be a non-empty name without '/'");
+    s.finish();
+  }
+
+  Geometry& g = c.geometry;
+  Section geo = top.table("geometry");
+  g.tank_length = geo.positive("tank_length");
+  g.tank_height = geo.positive("tank_height");
+  if (const toml::value* bed = geo.raw("bed")) {
+    if (!bed->is_array()) geo.fail("bed", "must be an array of [x, z] points");
+    for (const auto& pt : bed->as_array()) {
+      const auto xz = geo.numbers_of(pt, "bed", 2);
+      g.bed.push_back({xz[0], xz[1]});
+    }
+    if (g.bed.size() < 2) geo.fail("bed", "needs at least two points");
+    if (std::abs(g.bed.front()[0]) > 1e-12 || std::abs(g.bed.back()[0] - g.tank_length) > 1e-9)
+      geo.fail("bed", "must run from x = 0 to x = tank_length");
+    for (std::size_t i = 1; i < g.bed.size(); ++i)
+      if (!(g.bed[i][0] > g.bed[i - 1][0])) geo.fail("bed", "x must increase from point to point");
+    for (const auto& p : g.bed)
+      if (p[1] < -1e-12 || p[1] >= g.tank_height) geo.fail("bed", "z must lie in [0, tank_height)");
+  } else {
+    g.bed = {{0.0, 0.0}, {g.tank_length, 0.0}};
+  }
+  for (Section& f : geo.tables("fluid")) {
+    const auto x = f.numbers("x", 2), z = f.numbers("z", 2);
+    FluidBlock b{x[0], x[1], z[0], z[1]};
+    if (!(b.x1 > b.x0)) f.fail("x", "must be [x_min, x_max] with x_max > x_min");
+    if (!(b.z1 > b.z0)) f.fail("z", "must be [z_min, z_max] with z_max > z_min");
+    if (b.x0 < 0 || b.x1 > g.tank_length + 1e-12) f.fail("x", "fluid outside the domain [0, tank_length]");
+    if (b.z0 < 0 || b.z1 > g.tank_height + 1e-12) f.fail("z", "fluid outside the domain [0, tank_height]");
+    if (b.z1 <= std::max(g.bed_z(b.x0), g.bed_z(b.x1)) && b.z1 <= g.bed_z(0.5 * (b.x0 + b.x1))) f.fail("z", "fluid block lies below the bed");
+    f.finish();
+    g.fluid.push_back(b);
+  }
+  if (g.fluid.empty()) geo.fail("fluid", "at least one [[geometry.fluid]] block is required");
+  geo.finish();
+
+  sph::SolverConfig& s = c.solver;
+  {
+    Section fl = top.table("fluid");
+    s.rho0 = fl.positive("rho0", 1000.0);
+    s.nu = fl.in_range("nu", 0.0, 1e-2, 1e-6);
+    s.gamma = fl.in_range("gamma", 1.0, 10.0, 7.0);
+    s.g = fl.in_range("gravity", 0.0, 100.0, 9.81);
+    const bool has_c0 = fl.has("c0"), has_coef = fl.has("c0_coefficient");
+    if (has_c0 && has_coef) fl.fail("c0", "give either c0 or c0_coefficient, not both");
+    double depth = 0;
+    for (const auto& b : g.fluid) depth = std::max(depth, b.z1 - std::min(b.z0, g.bed_z(0.5 * (b.x0 + b.x1))));
+    depth = fl.positive("c0_depth", depth);
+    if (has_c0) {
+      s.c0 = fl.positive("c0");
+    } else {
+      const double coef = fl.in_range("c0_coefficient", 1.0, 1000.0, 10.0);
+      if (s.g <= 0) fl.fail("c0_coefficient", "needs gravity > 0; give c0 instead");
+      s.c0 = coef * std::sqrt(s.g * depth);
+    }
+    fl.finish();
+  }
+  {
+    Section sp = top.table("sph");
+    s.kernel = sp.choice("kernel", {"wendland", "cubic"}, "wendland") == "cubic" ? sph::KernelType::cubic : sph::KernelType::wendland;
+    s.dx = sp.positive("dx");
+    const double shortest = std::min(g.tank_length, g.tank_height);
+    if (s.dx > shortest / 4) sp.fail("dx", "too coarse for the tank (must be below a quarter of its smallest side)");
+    c.dx_over_h = sp.positive("dx_over_h", 0.77);
+    const double h_over_dx = 1.0 / c.dx_over_h;
+    if (h_over_dx < 0.5 || h_over_dx > 2.5)
+      sp.fail("dx_over_h", "h/dx = " + describe(h_over_dx) + " is outside 0.5-2.5 (dx_over_h must be in [0.4, 2])");
+    s.h = s.dx / c.dx_over_h;
+    const std::string visc = sp.choice("viscosity", {"artificial", "laminar"}, "artificial");
+    s.viscosity = visc == "laminar" ? sph::ViscosityType::laminar : sph::ViscosityType::artificial;
+    s.alpha = sp.in_range("alpha", 0.0, 1.0, 0.02);
+    const std::string dens = sp.choice("density", {"none", "shepard", "molteni2009", "fourtakas2019"}, "none");
+    s.density = dens == "shepard" ? sph::DensityTreatment::shepard
+              : dens == "molteni2009" ? sph::DensityTreatment::molteni2009
+              : dens == "fourtakas2019" ? sph::DensityTreatment::fourtakas2019 : sph::DensityTreatment::none;
+    s.delta = sp.in_range("delta", 0.0, 1.0, 0.1);
+    s.shepard_period = static_cast<int>(sp.integer("shepard_period", 1, 100000, 30));
+    s.xsph_eps = sp.in_range("xsph_epsilon", 0.0, 1.0, 0.0);
+    sp.finish();
+  }
+  {
+    Section b = top.table("boundary");
+    s.wall = b.choice("type", {"dynamic", "repulsive"}, "dynamic") == "repulsive" ? sph::WallType::repulsive : sph::WallType::dynamic;
+    g.wall_layers = static_cast<int>(b.integer("layers", 1, 8, 2));
+    s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
+    if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");
+    b.finish();
+  }
+  {
+    Section t = top.table("time");
+    c.t_end = t.positive("t_end");
+    s.cfl = t.number("cfl", 0.2);
+    if (!(s.cfl > 0 && s.cfl < 1)) t.fail("cfl", "must be in (0, 1) (got " + describe(s.cfl) + ")");
+    c.output_interval = t.positive("output_interval", c.t_end / 10);
+    if (c.output_interval > c.t_end) t.fail("output_interval", "must not exceed t_end");
+    s.fixed_dt = t.in_range("fixed_dt", 0.0, 1.0, 0.0);
+    if (s.fixed_dt > 0 && s.fixed_dt > 0.5 * s.h / s.c0)
+      t.fail("fixed_dt", "exceeds half the acoustic limit h/c0 = " + describe(s.h / s.c0) + " s: the run would blow up");
+    t.finish();
+  }
+  {
+    Section o = top.table("output");
+    c.output.particles = o.boolean("particles", true);
+    c.output.particle_fields = o.strings("fields", c.output.particle_fields);
+    for (const auto& f : c.output.particle_fields)
+      if (std::find(known_particle_fields().begin(), known_particle_fields().end(), f) == known_particle_fields().end())
+        o.fail("fields", "unknown field \"" + f + "\" (known: velocity, density, pressure, type, vorticity, mass, id)");
+    c.output.front_interval = o.in_range("front_interval", 0.0, c.t_end, 0.0);
+    o.finish();
+  }
+  top.finish();
+  return c;
+}
+
+}  // namespace surfsph::cases

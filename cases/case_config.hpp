@@ -1,0 +1,57 @@
+#pragma once
+// cases/: case files (TOML, SI units) and the set-up of their particles.
+//
+// load_case() reads and checks every key of a case file: unknown keys, wrong types and
+// out-of-range values throw CaseError naming the file, the key and the reason, before
+// anything is written. The result is resolved: h, c0 and the solver configuration are
+// final numbers.
+#include <array>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/config.hpp"
+
+namespace surfsph::cases {
+
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct FluidBlock {
+  double x0, x1, z0, z1;  // z0 is clipped to the bed
+};
+
+struct Geometry {
+  double tank_length = 1, tank_height = 1;
+  std::vector<std::array<double, 2>> bed;  // polyline (x, z) from x = 0 to x = tank_length
+  std::vector<FluidBlock> fluid;
+  int wall_layers = 2;                     // dynamic boundaries
+  double bed_z(double x) const;            // piecewise-linear bed height
+};
+
+struct OutputConfig {
+  bool particles = true;
+  std::vector<std::string> particle_fields{"velocity", "density", "pressure", "type"};
+  double front_interval = 0;  // > 0: record the surge front (max x of fluid) at this interval
+};
+
+struct CaseConfig {
+  std::filesystem::path file;
+  std::string name;
+  std::string description;
+  Geometry geometry;
+  sph::SolverConfig solver;
+  double dx_over_h = 0.77;
+  double t_end = 1, output_interval = 0.1;
+  OutputConfig output;
+};
+
+CaseConfig load_case(const std::filesystem::path& file);
+
+// The fields a particle output may hold.
+const std::vector<std::string>& known_particle_fields();
+
+}  // namespace surfsph::cases

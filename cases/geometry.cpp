@@ -1,0 +1,145 @@
+#include "cases/geometry.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+
+#include "sph/eos_tait.hpp"
+
+namespace surfsph::cases {
+
+namespace {
+
+using Vec = std::array<double, 2>;
+
+// The tank outline, walked so that the fluid lies on its left: down the left wall, along
+// the bed, up the right wall.
+std::vector<Vec> outline(const Geometry& g) {
+  std::vector<Vec> pts;
+  pts.push_back({0.0, g.tank_height});
+  for (const auto& p : g.bed) pts.push_back({p[0], p[1]});
+  pts.push_back({g.tank_length, g.tank_height});
+  return pts;
+}
+
+Vec left_normal(const Vec& a, const Vec& b) {
+  const double dx = b[0] - a[0], dz = b[1] - a[1], l = std::hypot(dx, dz);
+  return {-dz / l, dx / l};
+}
+
+// The outline offset by `d` along its left normal, with mitred joins, so that the layers
+// close at the corners without gaps.
+std::vector<Vec> offset(const std::vector<Vec>& pts, double d) {
+  std::vector<Vec> out;
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 || i == n - 1) {
+      const Vec nrm = i == 0 ? left_normal(pts[0], pts[1]) : left_normal(pts[n - 2], pts[n - 1]);
+      out.push_back({pts[i][0] + d * nrm[0], pts[i][1] + d * nrm[1]});
+      continue;
+    }
+    const Vec n1 = left_normal(pts[i - 1], pts[i]), n2 = left_normal(pts[i], pts[i + 1]);
+    Vec m{n1[0] + n2[0], n1[1] + n2[1]};
+    const double ml = std::hypot(m[0], m[1]);
+    m = {m[0] / ml, m[1] / ml};
+    const double cos_half = m[0] * n1[0] + m[1] * n1[1];
+    out.push_back({pts[i][0] + d / cos_half * m[0], pts[i][1] + d / cos_half * m[1]});
+  }
+  return out;
+}
+
+double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+  const double dx = b[0] - a[0], dz = b[1] - a[1];
+  const double t = std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / (dx * dx + dz * dz), 0.0, 1.0);
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dz);
+}
+
+double distance_to_outline(const Vec& p, const std::vector<Vec>& pts) {
+  double d = 1e300;
+  for (std::size_t i = 1; i < pts.size(); ++i) d = std::min(d, point_segment_distance(p, pts[i - 1], pts[i]));
+  return d;
+}
+
+// Hydrostatic pressure under the free surface of the block that covers x (0 if none).
+double hydrostatic_pressure(const Geometry& g, double rho0, double grav, double x, double z, double reach) {
+  double p = 0;
+  for (const auto& b : g.fluid)
+    if (x >= b.x0 - reach && x <= b.x1 + reach && z < b.z1) p = std::max(p, rho0 * grav * (b.z1 - z));
+  return p;
+}
+
+}  // namespace
+
+Scene build_scene(const CaseConfig& c) {
+  const Geometry& g = c.geometry;
+  const sph::SolverConfig& s = c.solver;
+  const double dx = s.dx;
+  const sph::TaitEos eos(s.rho0, s.c0, s.gamma);
+  Scene scene;
+  sph::Particles& P = scene.particles;
+  const std::vector<Vec> line = outline(g);
+
+  // fluid: a dx lattice in each block, kept half a spacing from every wall
+  std::set<std::pair<long long, long long>> taken;
+  for (const auto& b : g.fluid) {
+    const int nx = static_cast<int>(std::floor((b.x1 - b.x0) / dx + 1e-9));
+    const int nz = static_cast<int>(std::floor((b.z1 - b.z0) / dx + 1e-9));
+    for (int j = 0; j < nz; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double x = b.x0 + (i + 0.5) * dx, z = b.z0 + (j + 0.5) * dx;
+        if (z - g.bed_z(x) < 0) continue;
+        if (distance_to_outline({x, z}, line) < 0.5 * dx - 1e-9) continue;
+        // overlapping blocks: the first one wins
+        if (!taken.insert({std::llround(x * 1e7), std::llround(z * 1e7)}).second) continue;
+        const double rho = eos.density(s.rho0 * s.g * (b.z1 - z));
+        P.add(sph::Kind::fluid, x, z, rho * dx * dx, rho);
+      }
+  }
+  scene.fluid = P.size();
+
+  // walls: dynamic ones as `wall_layers` layers spaced dx (alternate layers shifted half
+  // a spacing), repulsive ones as one line on the wall at spacing Δb
+  const bool dynamic = s.wall == sph::WallType::dynamic;
+  const int layers = dynamic ? g.wall_layers : 1;
+  for (int k = 0; k < layers; ++k) {
+    const double depth = dynamic ? (k + 0.5) * dx : 0.0;
+    const std::vector<Vec> off = offset(line, -depth);
+    const double spacing = dynamic ? dx : s.wall_spacing;
+    const double shift = dynamic && (k % 2 == 1) ? 0.5 : 0.0;
+    for (std::size_t seg = 1; seg < off.size(); ++seg) {
+      const Vec a = off[seg - 1], b = off[seg];
+      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+      const int n = std::max(1, static_cast<int>(std::lround(len / spacing)));
+      const Vec nrm = left_normal(line[seg - 1], line[seg]);
+      const bool last = seg + 1 == off.size();
+      for (int i = 0; i <= n; ++i) {
+        const double t = (i + shift) / n;
+        if (t > 1.0 + 1e-12 || (i == n && (!last || shift > 0))) continue;
+        const double x = a[0] + t * (b[0] - a[0]), z = a[1] + t * (b[1] - a[1]);
+        const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z, layers * dx)) : s.rho0;
+        P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, nrm[0], nrm[1]);
+      }
+    }
+  }
+  scene.walls = P.size() - scene.fluid;
+
+  const double margin = (layers + 2) * dx;
+  double bed_min = g.tank_height;
+  for (const auto& p : g.bed) bed_min = std::min(bed_min, p[1]);
+  // open top: splashes may rise well above the tank before falling back in
+  scene.box = {-margin, bed_min - margin, g.tank_length + margin, bed_min + 2.0 * g.tank_height + 1.0};
+  return scene;
+}
+
+std::size_t count_outside_tank(const sph::Particles& P, const Geometry& g) {
+  std::size_t n = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] == sph::Kind::lost) { ++n; continue; }
+    if (P.kind[a] != sph::Kind::fluid) continue;
+    if (P.x[a] < 0 || P.x[a] > g.tank_length || P.z[a] < g.bed_z(P.x[a])) ++n;
+  }
+  return n;
+}
+
+}  // namespace surfsph::cases

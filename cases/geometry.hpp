@@ -1,0 +1,21 @@
+#pragma once
+// Particle set-up of a case: fluid blocks on a dx lattice in hydrostatic balance, and the
+// tank (side walls and a piecewise-linear bed) as boundary particles.
+#include "cases/case_config.hpp"
+#include "grid/cell_list.hpp"
+#include "sph/particles.hpp"
+
+namespace surfsph::cases {
+
+struct Scene {
+  sph::Particles particles;
+  grid::Box box;               // beyond it a particle is lost
+  std::size_t fluid = 0, walls = 0;
+};
+
+Scene build_scene(const CaseConfig& c);
+
+// Fluid particles that are outside the tank (beyond a wall or under the bed).
+std::size_t count_outside_tank(const sph::Particles& P, const Geometry& g);
+
+}  // namespace surfsph::cases

@@ -1,0 +1,36 @@
+#include "grid/cell_list.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace surfsph::grid {
+
+CellList::CellList(const Box& box, double cell_size) : box_(box), cell_size_(cell_size), inv_cell_(1.0 / cell_size) {
+  if (!(cell_size > 0)) throw std::invalid_argument("CellList: cell size must be positive");
+  nx_ = std::max(1, static_cast<int>(std::ceil((box.x_max - box.x_min) * inv_cell_)));
+  nz_ = std::max(1, static_cast<int>(std::ceil((box.z_max - box.z_min) * inv_cell_)));
+  start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
+}
+
+void CellList::build(std::span<const double> x, std::span<const double> z, std::span<const std::uint8_t> skip) {
+  const int n = static_cast<int>(x.size());
+  cell_index_.resize(n);
+  std::fill(start_.begin(), start_.end(), 0);
+  int indexed = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!skip.empty() && skip[i]) { cell_index_[i] = -1; continue; }
+    const int c = cell_of(x[i], z[i]);
+    cell_index_[i] = c;
+    ++start_[c + 1];
+    ++indexed;
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  sorted_.resize(indexed);
+  // stable counting sort: a second offset array walks each cell's slots in index order
+  std::vector<int>& fill = scratch_fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
+  for (int i = 0; i < n; ++i)
+    if (cell_index_[i] >= 0) sorted_[fill[cell_index_[i]]++] = i;
+}
+
+}  // namespace surfsph::grid

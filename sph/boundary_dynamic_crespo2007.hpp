@@ -1,0 +1,32 @@
+#pragma once
+// Dynamic boundary particles (Crespo, Gómez-Gesteira & Dalrymple 2007, CMC 5(3)): wall
+// particles that do not move but carry density (continuity with their fluid neighbours)
+// and Tait pressure; the fluid sees them through the same continuity, pressure-gradient
+// and viscosity terms as fluid neighbours. Their density is kept >= rho0 so that walls
+// never pull fluid in (as DualSPHysics does).
+#include "sph/continuity.hpp"
+#include "sph/pressure_gradient.hpp"
+
+namespace surfsph::sph {
+
+struct BoundaryDynamicCrespo2007 {
+  static constexpr const char* name = "dynamic";
+  static constexpr bool wall_density_evolves = true;
+  static constexpr bool walls_in_shepard = true;
+  static constexpr bool walls_have_pressure = true;
+
+  // fluid particle a, wall particle b
+  template <class Viscosity>
+  void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity& visc) const {
+    Continuity{}(P, s, q, acc);
+    PressureGradient{}(P, s, q, acc);
+    visc(P, s, q, acc);
+  }
+  // wall particle a, fluid particle b
+  void wall_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
+    Continuity{}(P, s, q, acc);
+  }
+  static double clamp_wall_density(double rho, double rho0) { return rho < rho0 ? rho0 : rho; }
+};
+
+}  // namespace surfsph::sph

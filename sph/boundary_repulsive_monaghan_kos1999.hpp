@@ -1,0 +1,42 @@
+#pragma once
+// Repulsive boundary particles (Monaghan & Kos 1999, J. Waterway Port Coastal Ocean Eng.
+// 125(3)): one line of wall particles at spacing Δb, each pushing fluid particles along
+// its normal n_b with
+//   f_a = n_b R(ψ) P(ξ),  R(ψ) = A q^(-1/2) (1 - q), q = ψ / 2h < 1, A = 0.01 c_a^2 / h,
+//   P(ξ) = (1 + cos(π ξ / Δb)) / 2 for |ξ| < Δb,
+// ψ the normal and ξ the tangential distance from b. The P(ξ) of neighbouring wall
+// particles sums to one along a straight wall, which removes the spacing ripple of the
+// original Lennard-Jones-like force. Walls take no part in continuity or pressure.
+#include <cmath>
+#include <numbers>
+
+#include "sph/pair.hpp"
+
+namespace surfsph::sph {
+
+struct BoundaryRepulsiveMonaghanKos1999 {
+  static constexpr const char* name = "repulsive";
+  static constexpr bool wall_density_evolves = false;
+  static constexpr bool walls_in_shepard = false;
+  static constexpr bool walls_have_pressure = false;
+  double h, spacing;  // Δb
+
+  template <class Viscosity>
+  void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
+    const double nx = P.nx[q.b], nz = P.nz[q.b];
+    const double psi = q.rx * nx + q.rz * nz;
+    if (psi <= 0.0) return;
+    const double xi = std::abs(-q.rx * nz + q.rz * nx);
+    if (xi >= spacing) return;
+    const double qq = psi / (2.0 * h);
+    if (qq >= 1.0) return;
+    const double A = 0.01 * s.cs * s.cs / h;
+    const double f = A / std::sqrt(qq) * (1.0 - qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+    acc.ax += f * nx;
+    acc.az += f * nz;
+  }
+  void wall_side(const ParticleView&, const Self&, const Pair&, Acc&) const {}
+  static double clamp_wall_density(double rho, double) { return rho; }
+};
+
+}  // namespace surfsph::sph

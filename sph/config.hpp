@@ -1,0 +1,32 @@
+#pragma once
+// The solver's configuration, resolved once per run from the case file. The scheme
+// factory turns the enum choices into one compile-time specialised pair loop.
+#include <string>
+
+namespace surfsph::sph {
+
+enum class KernelType { cubic, wendland };
+enum class ViscosityType { artificial, laminar };
+enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
+enum class WallType { dynamic, repulsive };
+
+struct SolverConfig {
+  KernelType kernel = KernelType::wendland;
+  ViscosityType viscosity = ViscosityType::artificial;
+  DensityTreatment density = DensityTreatment::none;
+  WallType wall = WallType::dynamic;
+  double dx = 0.01;
+  double h = 0.013;
+  double rho0 = 1000, c0 = 20, gamma = 7, g = 9.81;
+  double alpha = 0.02;       // artificial viscosity
+  double nu = 1e-6;          // laminar viscosity, m^2/s
+  double delta = 0.1;        // density diffusion coefficient
+  int shepard_period = 30;   // steps between Shepard filters
+  double xsph_eps = 0.0;     // 0 = off
+  double wall_spacing = 0.005;  // Δb of repulsive walls
+  double cfl = 0.2;
+  double fixed_dt = 0.0;     // > 0: fixed step
+  int resort_period = 20;    // steps between re-sorting particles by cell
+};
+
+}  // namespace surfsph::sph

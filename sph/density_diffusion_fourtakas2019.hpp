@@ -1,0 +1,26 @@
+#pragma once
+// Density diffusion with the hydrostatic part removed (Fourtakas, Dominguez, Vacondio &
+// Rogers 2019, Comput. Fluids 190): as Molteni & Colagrossi (2009) but diffusing
+// rho_ba^T - rho_ba^H, with rho_ba^H = rho0 [(1 + rho0 g (z_a - z_b)/B)^(1/γ) - 1], so
+// that a fluid at rest in hydrostatic balance feels no diffusion. Fluid-fluid pairs only.
+#include "sph/pair.hpp"
+
+namespace surfsph::sph {
+
+struct DensityDiffusionFourtakas2019 {
+  static constexpr bool active = true;
+  double coef;  // 2 δ h c0
+  double eta2;
+  double rho0, g_over_c0sq_gamma;  // rho0 g / B = gamma g / c0^2
+  double inv_gamma;
+  void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
+    // (1 + e)^(1/γ) - 1 to second order in e: e = rho0 g Δz / B is ~1e-5 across a kernel,
+    // so the neglected e^3 term is below round-off and no pow() is needed per pair.
+    const double e = g_over_c0sq_gamma * q.rz;  // q.rz = z_a - z_b
+    const double rho_h = rho0 * inv_gamma * e * (1.0 + 0.5 * (inv_gamma - 1.0) * e);
+    const double drho = (P.rho[q.b] - s.rho) - rho_h;
+    acc.drho -= coef * drho * q.r2 * q.F / (q.r2 + eta2) * P.m[q.b] / P.rho[q.b];
+  }
+};
+
+}  // namespace surfsph::sph

@@ -1,0 +1,45 @@
+#pragma once
+// What every pair term sees: read-only particle arrays, particle a's values read once, the
+// pair geometry, and the accumulator of a's rates. Terms are gather-style: each particle
+// sums over its own neighbours, so results do not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+
+#include "sph/particles.hpp"
+
+namespace surfsph::sph {
+
+struct ParticleView {
+  const double *x, *z, *u, *w, *rho, *m, *nx, *nz;
+  const double *p, *prho2, *cs;  // pressure, P/rho^2, sound speed: derived once per evaluation
+  const Kind* kind;
+};
+
+struct Self {  // particle a
+  int a;
+  double x, z, u, w, rho, p, prho2, cs;
+};
+
+struct Pair {  // r_ab = r_a - r_b, u_ab = u_a - u_b, grad_a W_ab = (rx, rz) * F
+  int b;
+  double rx, rz, r2, r, F, ux, uz;
+  double u_dot_r() const { return ux * rx + uz * rz; }
+};
+
+struct Acc {
+  double ax = 0, az = 0, drho = 0, xu = 0, xw = 0;
+  double mu_max = 0;  // max_b |h u_ab.r_ab / (r^2 + eta^2)|, for the time step
+};
+
+struct Constants {
+  double h, eta2;  // eta2 = 0.01 h^2 keeps 1/r^2 terms finite
+  double rho0, c0, B, gamma, g;
+};
+
+// A policy that adds nothing; `active` lets the scheme skip work at compile time.
+struct NoTerm {
+  static constexpr bool active = false;
+  template <class... T> void operator()(T&&...) const {}
+};
+
+}  // namespace surfsph::sph

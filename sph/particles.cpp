@@ -1,0 +1,23 @@
+#include "sph/particles.hpp"
+
+namespace surfsph::sph {
+
+namespace {
+template <class T>
+void apply(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scratch) {
+  scratch.resize(a.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  a.swap(scratch);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<int>& order) {
+  std::vector<double> sd;
+  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz}) apply(*a, order, sd);
+  std::vector<Kind> sk;
+  apply(kind, order, sk);
+  std::vector<std::uint32_t> si;
+  apply(id, order, si);
+}
+
+}  // namespace surfsph::sph

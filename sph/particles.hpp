@@ -1,0 +1,54 @@
+#pragma once
+// Particles as structure-of-arrays. Fluid and boundary particles live in one set, told
+// apart by `kind`, so a single cell list serves every interaction; the arrays are
+// re-sorted by cell every few steps so that neighbours are close in memory.
+#include <cstdint>
+#include <vector>
+
+namespace surfsph::sph {
+
+enum class Kind : std::uint8_t {
+  fluid = 0,
+  wall = 1,  // fixed boundary particle (dynamic or repulsive, per the case)
+  lost = 2,  // left the domain: frozen, skipped by every loop, counted in the summary
+};
+
+struct Particles {
+  // state
+  std::vector<double> x, z, u, w, rho, m;
+  // outward-free wall normal (unit, pointing into the fluid); zero for fluid particles.
+  // Used by the repulsive boundary only.
+  std::vector<double> nx, nz;
+  std::vector<Kind> kind;
+  std::vector<std::uint32_t> id;  // stable across re-sorting
+
+  std::size_t size() const { return x.size(); }
+
+  void add(Kind k, double x_, double z_, double m_, double rho_, double nx_ = 0, double nz_ = 0) {
+    id.push_back(static_cast<std::uint32_t>(x.size()));
+    x.push_back(x_); z.push_back(z_); u.push_back(0); w.push_back(0);
+    rho.push_back(rho_); m.push_back(m_); nx.push_back(nx_); nz.push_back(nz_); kind.push_back(k);
+  }
+
+  std::size_t count(Kind k) const {
+    std::size_t n = 0;
+    for (Kind c : kind) n += (c == k);
+    return n;
+  }
+
+  // Re-orders every array so that new index i holds old index order[i].
+  void permute(const std::vector<int>& order);
+};
+
+// Time derivatives from one force evaluation, and what the time step needs from it.
+struct Rates {
+  std::vector<double> ax, az, drho;
+  std::vector<double> xu, xw;  // XSPH velocity correction (zero when XSPH is off)
+  double acc_max = 0;          // max |a| over fluid particles
+  double dt_cv_min = 0;        // min h / (c + max_b |h u_ab.r_ab / (r_ab^2 + eta^2)|)
+  void resize(std::size_t n) {
+    ax.assign(n, 0); az.assign(n, 0); drho.assign(n, 0); xu.assign(n, 0); xw.assign(n, 0);
+  }
+};
+
+}  // namespace surfsph::sph

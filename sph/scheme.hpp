@@ -1,0 +1,31 @@
+#pragma once
+// sph/: weakly compressible SPH (SPEC §2).
+//
+// A scheme composes the pair terms (one file each) into the force evaluation. The set of
+// terms is chosen once per run by make_scheme(), which instantiates WcsphScheme for that
+// combination: the pair loop holds no run-time feature switches.
+#include <memory>
+
+#include "grid/cell_list.hpp"
+#include "sph/config.hpp"
+#include "sph/eos_tait.hpp"
+#include "sph/particles.hpp"
+
+namespace surfsph::sph {
+
+class Scheme {
+ public:
+  virtual ~Scheme() = default;
+  // Rates of every particle at the current state; `cells` must be built on P's positions.
+  virtual void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) = 0;
+  // Shepard density filter: rho_a <- Σ_b m_b W_ab / Σ_b V_b W_ab (fluid particles).
+  virtual void shepard_filter(Particles& P, const grid::CellList& cells) = 0;
+  // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2), fluid only.
+  virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;
+  virtual double support() const = 0;
+  virtual const char* description() const = 0;
+};
+
+std::unique_ptr<Scheme> make_scheme(const SolverConfig& cfg);
+
+}  // namespace surfsph::sph

@@ -1,0 +1,84 @@
+#include "sph/simulation.hpp"
+
+#include <cmath>
+
+namespace surfsph::sph {
+
+Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box)
+    : cfg_(cfg), P_(std::move(particles)), box_(box), cells_(box, make_scheme(cfg)->support()),
+      scheme_(make_scheme(cfg)), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
+  resort();
+}
+
+void Simulation::resort() {
+  std::vector<std::uint8_t> skip(P_.size());
+  for (std::size_t i = 0; i < P_.size(); ++i) skip[i] = P_.kind[i] == Kind::lost;
+  cells_.build(P_.x, P_.z, skip);
+  std::vector<int> order = cells_.sorted();
+  for (std::size_t i = 0; i < P_.size(); ++i)
+    if (skip[i]) order.push_back(static_cast<int>(i));  // lost particles go to the end
+  P_.permute(order);
+  cells_current_ = false;
+}
+
+void Simulation::step() {
+  if (steps_ > 0 && steps_ % cfg_.resort_period == 0) resort();
+  last_dt_ = integrator_.step(P_, cells_, *scheme_);
+  time_ += last_dt_;
+  ++steps_;
+  cells_current_ = false;
+  if (cfg_.density == DensityTreatment::shepard && steps_ % cfg_.shepard_period == 0)
+    scheme_->shepard_filter(P_, current_cells());
+  mark_lost();
+}
+
+void Simulation::mark_lost() {
+  const std::size_t n = P_.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (P_.kind[a] != Kind::fluid) continue;
+    const double x = P_.x[a], z = P_.z[a];
+    const bool bad = !std::isfinite(x) || !std::isfinite(z) || !std::isfinite(P_.u[a]) || !std::isfinite(P_.w[a]) ||
+                     !std::isfinite(P_.rho[a]) || x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max;
+    if (bad) {
+      P_.kind[a] = Kind::lost;
+      P_.u[a] = P_.w[a] = 0.0;
+      cells_current_ = false;
+    }
+  }
+}
+
+const grid::CellList& Simulation::current_cells() {
+  if (!cells_current_) {
+    std::vector<std::uint8_t> skip(P_.size());
+    for (std::size_t i = 0; i < P_.size(); ++i) skip[i] = P_.kind[i] == Kind::lost;
+    cells_.build(P_.x, P_.z, skip);
+    cells_current_ = true;
+  }
+  return cells_;
+}
+
+void Simulation::vorticity(std::vector<double>& omega) { scheme_->vorticity(P_, current_cells(), omega); }
+
+Diagnostics Simulation::diagnostics(double z_ref) const {
+  Diagnostics d;
+  for (std::size_t a = 0; a < P_.size(); ++a) {
+    const Kind k = P_.kind[a];
+    if (k == Kind::lost) { ++d.lost; d.mass += P_.m[a]; continue; }
+    if (k == Kind::wall) {
+      if (cfg_.wall == WallType::dynamic) d.internal += P_.m[a] * eos_.internal_energy(P_.rho[a]);
+      continue;
+    }
+    const double m = P_.m[a], u = P_.u[a], w = P_.w[a];
+    ++d.fluid;
+    d.mass += m;
+    d.kinetic += 0.5 * m * (u * u + w * w);
+    d.potential += m * cfg_.g * (P_.z[a] - z_ref);
+    d.internal += m * eos_.internal_energy(P_.rho[a]);
+    d.px += m * u;
+    d.pz += m * w;
+    d.u_max = std::max(d.u_max, std::sqrt(u * u + w * w));
+  }
+  return d;
+}
+
+}  // namespace surfsph::sph

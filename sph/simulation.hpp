@@ -1,0 +1,65 @@
+#pragma once
+// One WCSPH simulation: particles, their cell list, the scheme and the integrator. No
+// globals: several simulations can live in one process (the tests rely on it).
+#include <cstdint>
+#include <memory>
+
+#include "grid/cell_list.hpp"
+#include "sph/config.hpp"
+#include "sph/eos_tait.hpp"
+#include "sph/particles.hpp"
+#include "sph/scheme.hpp"
+#include "sph/symplectic_integrator.hpp"
+
+namespace surfsph::sph {
+
+struct Diagnostics {
+  double mass = 0;                  // fluid mass, lost particles included
+  double kinetic = 0, potential = 0, internal = 0;  // fluid (internal includes dynamic walls)
+  double total() const { return kinetic + potential + internal; }
+  double px = 0, pz = 0;            // fluid linear momentum
+  double u_max = 0;                 // largest fluid particle speed
+  std::size_t fluid = 0, lost = 0;
+};
+
+class Simulation {
+ public:
+  // `box`: the domain; a fluid particle that leaves it (or turns NaN) is marked lost.
+  Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box);
+
+  void step();
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  std::int64_t force_evaluations() const { return 2 * steps_; }
+
+  const Particles& particles() const { return P_; }
+  Particles& particles() { return P_; }
+  const SolverConfig& config() const { return cfg_; }
+  const Scheme& scheme() const { return *scheme_; }
+  const TaitEos& eos() const { return eos_; }
+
+  // A cell list on the current positions (for post-processing: vorticity, probes).
+  const grid::CellList& current_cells();
+  void vorticity(std::vector<double>& omega);
+
+  // Energies with the potential measured from z_ref.
+  Diagnostics diagnostics(double z_ref = 0.0) const;
+
+ private:
+  void resort();
+  void mark_lost();
+
+  SolverConfig cfg_;
+  Particles P_;
+  grid::Box box_;
+  grid::CellList cells_;
+  std::unique_ptr<Scheme> scheme_;
+  SymplecticIntegrator integrator_;
+  TaitEos eos_;
+  double time_ = 0, last_dt_ = 0;
+  std::int64_t steps_ = 0;
+  bool cells_current_ = false;
+};
+
+}  // namespace surfsph::sph

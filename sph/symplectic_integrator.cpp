@@ -1,0 +1,63 @@
+#include "sph/symplectic_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surfsph::sph {
+
+void SymplecticIntegrator::rebuild(const Particles& P, grid::CellList& cells) {
+  const std::size_t n = P.size();
+  skip_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) skip_[i] = P.kind[i] == Kind::lost;
+  cells.build(P.x, P.z, skip_);
+}
+
+double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme) {
+  const int n = static_cast<int>(P.size());
+  const double rho0 = cfg_.rho0;
+  auto wall_rho = [&](double rho) {
+    return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;  // see boundary_dynamic_crespo2007.hpp
+  };
+
+  rebuild(P, cells);
+  scheme.evaluate(P, cells, rates_);
+  double dt = cfg_.fixed_dt;
+  if (dt <= 0.0) {
+    const double dt_f = rates_.acc_max > 0 ? std::sqrt(cfg_.h / rates_.acc_max) : 1e30;
+    dt = cfg_.cfl * std::min(dt_f, rates_.dt_cv_min);
+  }
+  const double half = 0.5 * dt;
+
+  x0_ = P.x; z0_ = P.z; u0_ = P.u; w0_ = P.w; rho0_ = P.rho;
+  const Rates& R = rates_;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    if (P.kind[a] == Kind::fluid) {
+      P.x[a] += half * (P.u[a] + R.xu[a]);
+      P.z[a] += half * (P.w[a] + R.xw[a]);
+      P.u[a] += half * R.ax[a];
+      P.w[a] += half * R.az[a];
+      P.rho[a] += half * R.drho[a];
+    } else if (P.kind[a] == Kind::wall) {
+      P.rho[a] = wall_rho(P.rho[a] + half * R.drho[a]);
+    }
+  }
+
+  rebuild(P, cells);
+  scheme.evaluate(P, cells, rates_);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    if (P.kind[a] == Kind::lost) continue;
+    const double eps = -R.drho[a] / P.rho[a] * dt;
+    const double rho = rho0_[a] * (2.0 - eps) / (2.0 + eps);
+    if (P.kind[a] == Kind::wall) { P.rho[a] = wall_rho(rho); continue; }
+    P.rho[a] = rho;
+    P.u[a] = u0_[a] + dt * R.ax[a];
+    P.w[a] = w0_[a] + dt * R.az[a];
+    P.x[a] = x0_[a] + half * (u0_[a] + P.u[a]) + dt * R.xu[a];
+    P.z[a] = z0_[a] + half * (w0_[a] + P.w[a]) + dt * R.xw[a];
+  }
+  return dt;
+}
+
+}  // namespace surfsph::sph

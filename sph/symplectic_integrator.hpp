@@ -1,0 +1,34 @@
+#pragma once
+// Symplectic position-Verlet predictor-corrector (Leimkuhler et al. 1996, as in
+// DualSPHysics), two force evaluations per step:
+//   predictor  r^½ = r^n + Δt/2 (u^n + x̂^n), u^½ = u^n + Δt/2 a^n, rho^½ = rho^n + Δt/2 ρ̇^n
+//   corrector  u^{n+1} = u^n + Δt a^½, r^{n+1} = r^n + Δt (u^n + u^{n+1})/2 + Δt x̂^½,
+//              rho^{n+1} = rho^n (2 - ε)/(2 + ε), ε = -(ρ̇/rho)^½ Δt,
+// with the variable step Δt = CFL min(min_a √(h/|a_a|), min_a h/(c_a + max_b |μ_ab|))
+// (SPEC §2) taken from the predictor's rates, or a fixed step.
+#include <vector>
+
+#include "grid/cell_list.hpp"
+#include "sph/config.hpp"
+#include "sph/particles.hpp"
+#include "sph/scheme.hpp"
+
+namespace surfsph::sph {
+
+class SymplecticIntegrator {
+ public:
+  explicit SymplecticIntegrator(const SolverConfig& cfg) : cfg_(cfg) {}
+  // Advances P by one step; `cells` is rebuilt on the positions of each stage.
+  // Returns the step taken.
+  double step(Particles& P, grid::CellList& cells, Scheme& scheme);
+  const Rates& last_rates() const { return rates_; }
+
+ private:
+  void rebuild(const Particles& P, grid::CellList& cells);
+  SolverConfig cfg_;
+  Rates rates_;
+  std::vector<double> x0_, z0_, u0_, w0_, rho0_;
+  std::vector<std::uint8_t> skip_;
+};
+
+}  // namespace surfsph::sph
