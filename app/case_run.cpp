@@ -52,9 +52,23 @@ void CaseRun::set_up() {
 #endif
   cases::Scene scene = cases::build_scene(cfg_);
   sim_ = std::make_unique<sph::Simulation>(cfg_.solver, std::move(scene.particles), scene.box);
+  if (cfg_.settle > 0) {
+    // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
+    if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
+    while (sim_->time() < cfg_.settle) {
+      sim_->step();
+      sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
+    }
+    settle_steps_ = sim_->steps();
+    sim_->damp_velocities(0.0);
+    sim_->reset_clock();
+  }
   if (!opt_.out_dir.empty()) {
     std::filesystem::create_directories(opt_.out_dir);
     if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
+    diag_file_ = std::fopen((opt_.out_dir / "diagnostics.csv").c_str(), "w");
+    if (!diag_file_) throw std::runtime_error("cannot write " + (opt_.out_dir / "diagnostics.csv").string());
+    std::fprintf(diag_file_, "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,u_max_m_per_s,lost,outside_tank,p_bed_Pa\n");
   }
 }
 
@@ -84,6 +98,34 @@ void CaseRun::record_front() {
   next_front_ = front_.t.size() * cfg_.output.front_interval;
 }
 
+void CaseRun::record_diagnostics() {
+  const cases::Geometry& g = cfg_.geometry;
+  DiagnosticsRow row{sim_->time(), sim_->last_dt(), sim_->steps(), sim_->diagnostics(bed_min(g)), 0.0,
+                     cases::count_outside_tank(sim_->particles(), g)};
+  const sph::Particles& P = sim_->particles();
+  const double reach = 1.5 * cfg_.solver.dx, rho0 = cfg_.solver.rho0, grav = cfg_.solver.g;
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::fluid) continue;
+    const double above = P.z[a] - g.bed_z(P.x[a]);
+    if (above >= reach) continue;
+    sum += sim_->eos().pressure(P.rho[a]) + rho0 * grav * above;
+    ++n;
+  }
+  row.p_bed = n ? sum / n : 0.0;
+  outside_max_ = std::max(outside_max_, row.outside_tank);
+  diag_.push_back(row);
+  if (diag_file_) {
+    const sph::Diagnostics& d = row.d;
+    std::fprintf(diag_file_, "%.6f,%lld,%.4e,%.9e,%.9e,%.9e,%.9e,%.6e,%zu,%zu,%.6e\n", row.t,
+                 static_cast<long long>(row.steps), row.dt, d.kinetic, d.potential, d.internal, d.total(), d.u_max,
+                 d.lost, row.outside_tank, row.p_bed);
+    std::fflush(diag_file_);  // a killed run keeps every row written so far
+  }
+  next_diag_ = diag_.size() * cfg_.output.diagnostics_interval;
+}
+
 void CaseRun::report_progress(double wall_s, bool final) {
   if (!opt_.progress) return;
   const double t = sim_->time(), frac = std::min(1.0, t / cfg_.t_end);
@@ -109,16 +151,15 @@ RunResult CaseRun::run() {
   r.fluid = n_total - r.walls;
   write_output();
   if (cfg_.output.front_interval > 0) record_front();
+  record_diagnostics();
 
   const double t0 = now_s();
   double last_progress = 0;
   while (sim_->time() < cfg_.t_end - 1e-12) {
     sim_->step();
     if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
-    if (sim_->time() >= next_output_ - 1e-12) {
-      outside_max_ = std::max(outside_max_, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
-      write_output();
-    }
+    if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
+    if (sim_->time() >= next_output_ - 1e-12) write_output();
     const double wall = now_s() - t0;
     if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
   }
@@ -127,6 +168,7 @@ RunResult CaseRun::run() {
 
   r.end = sim_->diagnostics(bed_min(cfg_.geometry));
   r.steps = sim_->steps();
+  r.settle_steps = settle_steps_;
   r.force_evaluations = sim_->force_evaluations();
   r.particles = n_total;
   r.lost = r.end.lost;
@@ -137,6 +179,8 @@ RunResult CaseRun::run() {
   r.mass_drift = (r.end.mass - r.start.mass) / r.start.mass;
   r.energy_drift = (r.end.total() - r.start.total()) / std::max(1e-300, std::abs(r.start.total()));
   r.front = front_;
+  r.diagnostics = diag_;
+  if (diag_file_) { std::fclose(diag_file_); diag_file_ = nullptr; }
   if (!opt_.out_dir.empty()) write_summary(r);
   return r;
 }
@@ -149,6 +193,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["t_end_s"] = sim_->time();
   j["wall_time_s"] = r.wall_s;
   j["steps"] = r.steps;
+  j["settle"] = {{"simulated_s", cfg_.settle}, {"steps", r.settle_steps}};
   j["force_evaluations_per_step"] = 2;
   j["particles"] = {{"fluid", r.fluid}, {"walls", r.walls}, {"total", r.particles}};
   j["particle_steps_per_s"] = r.particle_steps_per_s();
@@ -171,6 +216,7 @@ void CaseRun::write_summary(const RunResult& r) const {
     j["front_file"] = "front.csv";
   }
   if (pvd_) j["particles_pvd"] = "particles.pvd";
+  j["diagnostics_file"] = "diagnostics.csv";
   viz::write_atomically(opt_.out_dir / "summary.json", j.dump(2) + "\n");
 }
 

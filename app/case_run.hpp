@@ -2,6 +2,7 @@
 // app/: wires the layers into the `surfsph` program. CaseRun is one run of a case; its
 // run() reads top to bottom: set up, step, output, summary.
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -20,14 +21,25 @@ struct RunOptions {
   bool progress = true;
 };
 
+// One row of diagnostics.csv.
+struct DiagnosticsRow {
+  double t, dt;
+  std::int64_t steps;
+  sph::Diagnostics d;
+  double p_bed;  // mean over fluid particles within 1.5 dx of the bed of P + rho0 g (z - z_bed)
+  std::size_t outside_tank;
+};
+
 struct RunResult {
   double wall_s = 0;
   std::int64_t steps = 0, force_evaluations = 0;
+  std::int64_t settle_steps = 0;  // steps spent settling before t = 0 (not timed)
   std::size_t particles = 0, fluid = 0, walls = 0, lost = 0, outside_tank_max = 0;
   int threads = 1;
   double mass_drift = 0, energy_drift = 0;
   sph::Diagnostics start, end;
   analysis::Series front;  // t, max x of the fluid (if the case records it)
+  std::vector<DiagnosticsRow> diagnostics;  // every diagnostics_interval
   double force_evaluations_per_s() const { return wall_s > 0 ? double(fluid + walls) * force_evaluations / wall_s : 0; }
   double particle_steps_per_s() const { return wall_s > 0 ? double(fluid + walls) * steps / wall_s : 0; }
 };
@@ -43,6 +55,9 @@ CaseEstimate estimate(const cases::CaseConfig& c);
 class CaseRun {
  public:
   CaseRun(cases::CaseConfig cfg, RunOptions opt);
+  ~CaseRun() { if (diag_file_) std::fclose(diag_file_); }
+  CaseRun(const CaseRun&) = delete;
+  CaseRun& operator=(const CaseRun&) = delete;
   RunResult run();
   const sph::Simulation& simulation() const { return *sim_; }
 
@@ -50,6 +65,7 @@ class CaseRun {
   void set_up();
   void write_output();
   void record_front();
+  void record_diagnostics();
   void report_progress(double wall_s, bool final);
   void write_summary(const RunResult& r) const;
 
@@ -58,8 +74,11 @@ class CaseRun {
   std::unique_ptr<sph::Simulation> sim_;
   std::optional<viz::PvdCollection> pvd_;
   int output_index_ = 0;
-  double next_output_ = 0, next_front_ = 0, next_log_wall_ = 0;
+  double next_output_ = 0, next_front_ = 0, next_diag_ = 0, next_log_wall_ = 0;
+  std::FILE* diag_file_ = nullptr;
+  std::vector<DiagnosticsRow> diag_;
   std::size_t outside_max_ = 0;
+  std::int64_t settle_steps_ = 0;
   analysis::Series front_;
   std::vector<double> vorticity_;
 };

@@ -294,6 +294,8 @@ CaseConfig load_case(const std::filesystem::path& file) {
     c.output_interval = t.positive("output_interval", c.t_end / 10);
     if (c.output_interval > c.t_end) t.fail("output_interval", "must not exceed t_end");
     s.fixed_dt = t.in_range("fixed_dt", 0.0, 1.0, 0.0);
+    c.settle = t.in_range("settle", 0.0, 100.0, 0.0);
+    c.settle_damping_time = t.positive("settle_damping_time", 0.01);
     if (s.fixed_dt > 0 && s.fixed_dt > 0.5 * s.h / s.c0)
       t.fail("fixed_dt", "exceeds half the acoustic limit h/c0 = " + describe(s.h / s.c0) + " s: the run would blow up");
     t.finish();
@@ -306,6 +308,8 @@ CaseConfig load_case(const std::filesystem::path& file) {
       if (std::find(known_particle_fields().begin(), known_particle_fields().end(), f) == known_particle_fields().end())
         o.fail("fields", "unknown field \"" + f + "\" (known: velocity, density, pressure, type, vorticity, mass, id)");
     c.output.front_interval = o.in_range("front_interval", 0.0, c.t_end, 0.0);
+    c.output.diagnostics_interval = o.in_range("diagnostics_interval", 0.0, c.t_end, c.output_interval);
+    if (c.output.diagnostics_interval == 0) c.output.diagnostics_interval = c.output_interval;
     o.finish();
   }
   top.finish();

@@ -36,6 +36,7 @@ struct OutputConfig {
   bool particles = true;
   std::vector<std::string> particle_fields{"velocity", "density", "pressure", "type"};
   double front_interval = 0;  // > 0: record the surge front (max x of fluid) at this interval
+  double diagnostics_interval = 0;  // energies, speeds, bed pressure to diagnostics.csv (0: output_interval)
 };
 
 struct CaseConfig {
@@ -46,6 +47,9 @@ struct CaseConfig {
   sph::SolverConfig solver;
   double dx_over_h = 0.77;
   double t_end = 1, output_interval = 0.1;
+  // Simulated time spent before t = 0 relaxing the lattice start into the discrete
+  // equilibrium with damped velocities (0: none). See README, "Still water".
+  double settle = 0, settle_damping_time = 0.01;
   OutputConfig output;
 };
 

@@ -32,6 +32,11 @@ void Simulation::step() {
   mark_lost();
 }
 
+void Simulation::damp_velocities(double factor) {
+  for (std::size_t a = 0; a < P_.size(); ++a)
+    if (P_.kind[a] == Kind::fluid) { P_.u[a] *= factor; P_.w[a] *= factor; }
+}
+
 void Simulation::mark_lost() {
   const std::size_t n = P_.size();
   for (std::size_t a = 0; a < n; ++a) {
@@ -59,18 +64,33 @@ const grid::CellList& Simulation::current_cells() {
 
 void Simulation::vorticity(std::vector<double>& omega) { scheme_->vorticity(P_, current_cells(), omega); }
 
+namespace {
+// Neumaier's compensated sum: the total does not depend on the (re-sorted) particle order
+// beyond the last bit, so a fixed mass reads as fixed.
+struct CompensatedSum {
+  double s = 0, c = 0;
+  void add(double v) {
+    const double t = s + v;
+    c += std::abs(s) >= std::abs(v) ? (s - t) + v : (v - t) + s;
+    s = t;
+  }
+  double value() const { return s + c; }
+};
+}  // namespace
+
 Diagnostics Simulation::diagnostics(double z_ref) const {
   Diagnostics d;
+  CompensatedSum mass;
   for (std::size_t a = 0; a < P_.size(); ++a) {
     const Kind k = P_.kind[a];
-    if (k == Kind::lost) { ++d.lost; d.mass += P_.m[a]; continue; }
+    if (k == Kind::lost) { ++d.lost; mass.add(P_.m[a]); continue; }
     if (k == Kind::wall) {
       if (cfg_.wall == WallType::dynamic) d.internal += P_.m[a] * eos_.internal_energy(P_.rho[a]);
       continue;
     }
     const double m = P_.m[a], u = P_.u[a], w = P_.w[a];
     ++d.fluid;
-    d.mass += m;
+    mass.add(m);
     d.kinetic += 0.5 * m * (u * u + w * w);
     d.potential += m * cfg_.g * (P_.z[a] - z_ref);
     d.internal += m * eos_.internal_energy(P_.rho[a]);
@@ -78,6 +98,7 @@ Diagnostics Simulation::diagnostics(double z_ref) const {
     d.pz += m * w;
     d.u_max = std::max(d.u_max, std::sqrt(u * u + w * w));
   }
+  d.mass = mass.value();
   return d;
 }
 

@@ -28,6 +28,11 @@ class Simulation {
   Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box);
 
   void step();
+  // Dynamic relaxation: scales every fluid velocity by `factor` (used while a case settles
+  // from its lattice start into discrete equilibrium, before its clock starts).
+  void damp_velocities(double factor);
+  // Starts the clock again at t = 0, step 0 (after settling).
+  void reset_clock() { time_ = 0; steps_ = 0; }
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }

@@ -1,1 +1,17 @@
+# tests: GoogleTest, run by CTest. Numbers are asserted against analytic results,
+# conservation laws and the measured data in ../shared/data.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(surfsph_testing STATIC testing.cpp)
+target_link_libraries(surfsph_testing PUBLIC surfsph_app GTest::gtest)
+target_compile_definitions(surfsph_testing PUBLIC
+  SURFSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SURFSPH_BINARY="$<TARGET_FILE:surfsph>")
+
+foreach(t kernels cell_list eos conservation cases cli)
+  add_executable(test_${t} test_${t}.cpp)
+  target_link_libraries(test_${t} PRIVATE surfsph_testing GTest::gtest_main)
+  gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+add_dependencies(test_cli surfsph)

@@ -1,0 +1,71 @@
+#pragma once
+// bench/: the `surfsph-bench` subcommands and what they share. Every subcommand prints a
+// report to stdout and writes no files.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/series.hpp"
+#include "app/case_run.hpp"
+#include "cases/case_config.hpp"
+
+namespace surfsph::bench {
+
+// --- common.cpp -------------------------------------------------------------------------
+
+// The header line of every report: what runs, the machine's thread count, the date/time,
+// and the caveat that the figures come from one run on a possibly shared machine.
+void print_header(const char* what);
+
+// `file` as given if it exists (relative to the current directory), else relative to the
+// source tree. Throws cases::CaseError naming both places when neither holds it.
+std::filesystem::path find_file(const std::filesystem::path& file);
+
+// Loads a case for benchmarking: no particle output; dx (and with it h) and t_end replaced
+// where the argument is > 0.
+cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end);
+
+// One run with no files and no progress line, on `threads` threads (0: OpenMP's default),
+// with the solver's own description of the scheme it assembled (to confirm the set-up).
+struct Run {
+  app::RunResult result;
+  std::string scheme;
+};
+Run run_case(const cases::CaseConfig& c, int threads);
+
+// The height and length of the case's first fluid block: the column's H and L (dam break),
+// the still water depth d (still tank).
+struct Column {
+  double height = 0, length = 0;
+};
+Column first_column(const cases::CaseConfig& c);
+
+// --- subcommands ------------------------------------------------------------------------
+
+struct DambreakOptions {
+  std::string case_file = "cases/dambreak_lobovsky.toml";
+  std::string reference = "../shared/data/lobovsky2014_front_ETSIN_H0.300.csv";
+  // about 5.5k, 20k and 78k particles in all (fluid and walls), each spacing half the last
+  std::vector<double> dx{0.0062, 0.0031, 0.00155};
+  std::vector<int> threads{1, 2};
+  double t_end = 0;        // <= 0: the case's t_end
+  double max_evals = 1e9;  // per run: shorter simulated time where the estimate exceeds it (0: no cap)
+  bool quick = false;      // t_end = 0.02 s
+};
+int dambreak(const DambreakOptions& o);
+
+struct TermsOptions {
+  std::string case_file = "cases/dambreak_lobovsky.toml";
+  double dx = 0.005, t_end = 0.05;
+  int threads = 2;
+};
+int terms(const TermsOptions& o);
+
+struct StillTankOptions {
+  std::string case_file = "cases/still_tank.toml";
+  double dx = 0, t_end = 0;  // <= 0: the case's
+  int threads = 0;
+};
+int still_tank(const StillTankOptions& o);
+
+}  // namespace surfsph::bench

@@ -1,0 +1,75 @@
+// surfsph-bench: benchmarks and validation reports. Writes no files; prints tables.
+//   surfsph-bench dambreak   [--case FILE] [--dx LIST] [--threads LIST] [--t-end T] [--max-evals N] [--quick]
+//   surfsph-bench terms      [--case FILE] [--dx DX] [--t-end T] [--threads N]
+//   surfsph-bench still-tank [--case FILE] [--dx DX] [--t-end T] [--threads N]
+// Exit codes: 0 done (verdicts are printed, not returned), 2 bad input, 1 failure in a run.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/bench.hpp"
+
+using namespace surfsph;
+
+namespace {
+
+void add_dambreak(CLI::App& cli, bench::DambreakOptions& o) {
+  CLI::App* sc = cli.add_subcommand("dambreak", "Dam break (Lobovsky et al. 2014): speed and front error per dx and thread count");
+  sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
+  sc->add_option("--reference", o.reference, "Measured front (CSV: T, X)")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacings, m (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--threads", o.threads, "Thread counts (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--t-end", o.t_end, "Simulated time, s (default: the case's)")->check(CLI::PositiveNumber);
+  sc->add_option("--max-evals", o.max_evals,
+                 "Per-run budget of estimated force evaluations (particles x 2 x steps): a resolution "
+                 "over it runs a shorter time; 0: no budget")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  sc->add_flag("--quick", o.quick, "Simulate 0.02 s only (overrides --t-end)");
+}
+
+void add_terms(CLI::App& cli, bench::TermsOptions& o) {
+  CLI::App* sc = cli.add_subcommand("terms", "Cost of the optional terms (density diffusion, XSPH, laminar viscosity)");
+  sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacing, m")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--t-end", o.t_end, "Simulated time, s")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber)->capture_default_str();
+}
+
+void add_still_tank(CLI::App& cli, bench::StillTankOptions& o) {
+  CLI::App* sc = cli.add_subcommand("still-tank", "Still water: bed pressure, spurious speeds, energy, leaks");
+  sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacing, m (default: the case's)")->check(CLI::PositiveNumber);
+  sc->add_option("--t-end", o.t_end, "Simulated time, s (default: the case's)")->check(CLI::PositiveNumber);
+  sc->add_option("--threads", o.threads, "OpenMP threads (default: OpenMP's)")->check(CLI::PositiveNumber);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"surfsph-bench: benchmarks of the surfsph solver (prints reports, writes no files)"};
+  cli.require_subcommand(1);
+  bench::DambreakOptions dambreak;
+  bench::TermsOptions terms;
+  bench::StillTankOptions still;
+  add_dambreak(cli, dambreak);
+  add_terms(cli, terms);
+  add_still_tank(cli, still);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = cli.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (*cli.get_subcommand("dambreak")) return bench::dambreak(dambreak);
+    if (*cli.get_subcommand("terms")) return bench::terms(terms);
+    return bench::still_tank(still);
+  } catch (const cases::CaseError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,59 @@
+// The project's cases against their references: a short still tank and a coarse dam break.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/series.hpp"
+#include "app/case_run.hpp"
+#include "testing.hpp"
+
+using namespace surfsph;
+
+TEST(StillTank, StaysStillShortVersion) {
+  // cases/still_tank.toml at its resolution over 1 s (the case runs 5 s; bench/ reports it)
+  cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml");
+  c.t_end = 1.0;
+  c.output.diagnostics_interval = 0.01;
+  app::CaseRun run(c, {"", 2, false});
+  const app::RunResult r = run.run();
+  const double d = c.geometry.fluid.front().z1, g = c.solver.g;
+  const double p_ref = c.solver.rho0 * g * d, u_ref = std::sqrt(g * d);
+  double p_err = 0, u_max = 0;
+  for (const auto& row : r.diagnostics) {
+    p_err = std::max(p_err, std::abs(row.p_bed / p_ref - 1.0));
+    u_max = std::max(u_max, row.d.u_max);
+    EXPECT_EQ(row.outside_tank, 0u) << "t = " << row.t;
+  }
+  EXPECT_LT(p_err, 0.02);
+  EXPECT_LT(u_max, 0.02 * u_ref);
+  // kinetic energy does not grow: the second half holds no more than the first
+  const std::size_t n = r.diagnostics.size();
+  double k1 = 0, k2 = 0;
+  for (std::size_t i = 0; i < n; ++i) (i < n / 2 ? k1 : k2) += r.diagnostics[i].d.kinetic;
+  EXPECT_LE(k2 / (n - n / 2), k1 / (n / 2));
+  EXPECT_EQ(r.lost, 0u);
+}
+
+TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
+  // Reference: two established SPH codes with these settings give an RMS of 0.075 for
+  // X_sim - X_exp over the measured points with T <= 2.5 (issue 2).
+  const cases::CaseConfig c = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
+  ASSERT_DOUBLE_EQ(c.solver.dx, 0.01);
+  app::CaseRun run(c, {"", 2, false});
+  const app::RunResult r = run.run();
+  const auto& blk = c.geometry.fluid.front();
+  const double H = blk.z1 - blk.z0, L = blk.x1, g = c.solver.g;
+  analysis::Series sim;
+  for (std::size_t k = 0; k < r.front.size(); ++k) {
+    sim.t.push_back(r.front.t[k] * std::sqrt(g / H));
+    sim.y.push_back((r.front.y[k] - L) / H);
+  }
+  const analysis::Series exp = analysis::read_csv_series(surfsph::testing::shared_data("lobovsky2014_front_ETSIN_H0.300.csv"));
+  const analysis::Misfit m = analysis::rms_misfit(exp, sim, 2.5);
+  EXPECT_GT(m.points, 100u);
+  EXPECT_NEAR(m.rms, 0.075, 0.02);
+  // the surge is physical: it moves ahead of the gate at about the shallow-water speed
+  EXPECT_NEAR(analysis::interpolate(sim, 2.0), analysis::interpolate(exp, 2.0), 0.1);
+  EXPECT_EQ(r.lost, 0u);
+  EXPECT_EQ(r.outside_tank_max, 0u);
+}

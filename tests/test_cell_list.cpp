@@ -1,0 +1,48 @@
+// The linked-cell list finds exactly the brute-force neighbours, clamping included.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "grid/cell_list.hpp"
+
+using surfsph::grid::Box;
+using surfsph::grid::CellList;
+
+TEST(CellList, NeighboursEqualBruteForce) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> ux(-0.05, 1.05), uz(-0.05, 0.55);  // some outside the box
+  const int n = 3000;
+  std::vector<double> x(n), z(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); z[i] = uz(rng); }
+  const double radius = 0.026;
+  CellList cells(Box{0, 0, 1, 0.5}, radius);
+  cells.build(x, z);
+  long pairs = 0;
+  for (int a = 0; a < n; ++a) {
+    std::vector<int> found, brute;
+    cells.for_each_neighbour(x[a], z[a], radius, x, z, a, [&](int b, double rx, double rz, double r2) {
+      found.push_back(b);
+      EXPECT_DOUBLE_EQ(rx, x[a] - x[b]);
+      EXPECT_DOUBLE_EQ(rz, z[a] - z[b]);
+      EXPECT_DOUBLE_EQ(r2, rx * rx + rz * rz);
+    });
+    for (int b = 0; b < n; ++b) {
+      const double dx = x[a] - x[b], dz = z[a] - z[b];
+      if (b != a && dx * dx + dz * dz < radius * radius) brute.push_back(b);
+    }
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, brute) << "particle " << a;
+    pairs += static_cast<long>(found.size());
+  }
+  EXPECT_GT(pairs, n);  // the test actually exercised neighbours
+}
+
+TEST(CellList, SkippedPointsAreNotIndexedAndOrderIsStable) {
+  std::vector<double> x{0.1, 0.1, 0.5, 0.11}, z{0.1, 0.1, 0.1, 0.1};
+  std::vector<std::uint8_t> skip{0, 1, 0, 0};
+  CellList cells(Box{0, 0, 1, 1}, 0.1);
+  cells.build(x, z, skip);
+  EXPECT_EQ(cells.sorted(), (std::vector<int>{0, 3, 2}));
+}

@@ -1,0 +1,154 @@
+// The command line: bad case files are rejected with exit code 2 and nothing written;
+// a good one runs and leaves summary.json, a .pvd and readable .vtu files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "testing.hpp"
+
+using namespace surfsph;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const auto log = std::filesystem::temp_directory_path() / "surfsph_cli_output.txt";
+  const std::string cmd = std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+const std::string good = R"(
+[geometry]
+tank_length = 0.4
+tank_height = 0.3
+[[geometry.fluid]]
+x = [0.0, 0.1]
+z = [0.0, 0.1]
+[sph]
+dx = 0.01
+[time]
+t_end = 0.02
+output_interval = 0.01
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+struct BadCase {
+  const char* name;
+  std::string toml;
+  const char* expect_in_message;
+};
+
+class CliRejects : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliRejects, WithExitTwoAndNoOutput) {
+  const BadCase& bad = GetParam();
+  const auto file = surfsph::testing::write_case(bad.name, bad.toml);
+  const auto out = file.parent_path() / "out";
+  const Result r = run("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(bad.expect_in_message), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(file.string()), std::string::npos) << "the message names the file: " << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing may be written";
+  EXPECT_EQ(run("check " + file.string()).code, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadInput, CliRejects,
+    ::testing::Values(
+        BadCase{"negative_dx", replace(good, "dx = 0.01", "dx = -0.01"), "key 'sph.dx': must be > 0"},
+        BadCase{"h_over_dx", replace(good, "dx = 0.01", "dx = 0.01\ndx_over_h = 0.3"), "key 'sph.dx_over_h'"},
+        BadCase{"cfl", replace(good, "t_end = 0.02", "t_end = 0.02\ncfl = 1.0"), "key 'time.cfl'"},
+        BadCase{"fluid_outside", replace(good, "x = [0.0, 0.1]", "x = [0.0, 0.5]"), "fluid outside the domain"},
+        BadCase{"unknown_key", replace(good, "dx = 0.01", "dx = 0.01\nkernal = \"cubic\""), "key 'sph.kernal': unknown key"},
+        BadCase{"wrong_type", replace(good, "dx = 0.01", "dx = \"fine\""), "key 'sph.dx': must be a number"},
+        BadCase{"bad_choice", replace(good, "dx = 0.01", "dx = 0.01\nkernel = \"gauss\""), "key 'sph.kernel': must be one of"},
+        BadCase{"malformed", good + "\n[time\n", "not a valid TOML file"},
+        BadCase{"missing_key", replace(good, "tank_length = 0.4\n", ""), "key 'geometry.tank_length': missing"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, MissingFileIsRejected) {
+  const Result r = run("run /nonexistent/case.toml");
+  EXPECT_EQ(r.code, 2) << r.output;
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("run"), std::string::npos);
+  EXPECT_NE(r.output.find("check"), std::string::npos);
+}
+
+TEST(Cli, CheckPrintsSizeAndCost) {
+  const auto file = surfsph::testing::write_case("check_good", good);
+  const Result r = run("check " + file.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("100 fluid"), std::string::npos) << r.output;  // a 0.1 m square at dx = 0.01
+  EXPECT_NE(r.output.find("c0"), std::string::npos);
+  EXPECT_NE(r.output.find("time step"), std::string::npos);
+}
+
+TEST(Cli, RunWritesSummaryAndReadableVtk) {
+  const auto file = surfsph::testing::write_case("run_good", good);
+  const auto out = file.parent_path() / "out";
+  const Result r = run("run " + file.string() + " --out " + out.string() + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["particles"]["fluid"].get<int>(), 100);
+  EXPECT_EQ(j["particles_lost"].get<int>(), 0);
+  EXPECT_EQ(j["threads"].get<int>(), 1);
+  EXPECT_GT(j["steps"].get<int>(), 10);
+  EXPECT_GT(j["wall_time_s"].get<double>(), 0.0);
+  EXPECT_LT(std::abs(j["mass_drift"].get<double>()), 1e-15);
+  ASSERT_TRUE(std::filesystem::exists(out / "particles.pvd"));
+  // read the .pvd's members back with VTK's own Python reader (python3-vtk9)
+  const std::string py =
+      "import sys, xml.etree.ElementTree as ET, vtk\n"
+      "d = sys.argv[1]\n"
+      "sets = ET.parse(d + '/particles.pvd').getroot().iter('DataSet')\n"
+      "for s in sets:\n"
+      "    r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(d + '/' + s.get('file')); r.Update()\n"
+      "    o = r.GetOutput(); pd = o.GetPointData()\n"
+      "    t = o.GetFieldData().GetArray('TimeValue').GetValue(0)\n"
+      "    assert abs(t - float(s.get('timestep'))) < 1e-12\n"
+      "    print(s.get('timestep'), o.GetNumberOfPoints(), pd.GetArray('velocity').GetNumberOfComponents(),\n"
+      "          ','.join(pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())))\n";
+  std::ofstream(out / "read.py") << py;
+  const std::string cmd = "/usr/bin/python3 " + (out / "read.py").string() + " " + out.string() + " > " +
+                          (out / "read.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out / "read.txt");
+  std::string line;
+  int members = 0;
+  while (std::getline(in, line)) {
+    ++members;
+    std::istringstream ls(line);
+    double t;
+    int n, comps;
+    std::string names;
+    ls >> t >> n >> comps >> names;
+    EXPECT_GT(n, 100);  // fluid + walls
+    EXPECT_EQ(comps, 3);
+    EXPECT_EQ(names, "velocity,density,pressure,type");
+  }
+  EXPECT_EQ(members, 3);  // t = 0, 0.01, 0.02
+}

@@ -1,0 +1,31 @@
+#include "testing.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace surfsph::testing {
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("surfsph_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::filesystem::path write_case(const std::string& name, const std::string& toml) {
+  const auto file = scratch_dir(name) / (name + ".toml");
+  std::ofstream(file) << toml;
+  return file;
+}
+
+std::filesystem::path source_path(const std::string& relative) { return std::filesystem::path(SURFSPH_SOURCE_DIR) / relative; }
+
+std::filesystem::path shared_data(const std::string& file) {
+  const auto p = std::filesystem::path(SURFSPH_SOURCE_DIR) / ".." / "shared" / "data" / file;
+  if (!std::filesystem::exists(p)) throw std::runtime_error("missing shared data " + p.string());
+  return p;
+}
+
+cases::CaseConfig load_project_case(const std::string& file) { return cases::load_case(source_path("cases/" + file)); }
+
+}  // namespace surfsph::testing

@@ -1,0 +1,21 @@
+#pragma once
+// Shared helpers of the test suite: case files written to a scratch folder, paths.
+#include <filesystem>
+#include <string>
+
+#include "cases/case_config.hpp"
+
+namespace surfsph::testing {
+
+// A fresh, empty scratch folder for one test.
+std::filesystem::path scratch_dir(const std::string& name);
+// Writes `toml` to a file in a scratch folder and returns its path.
+std::filesystem::path write_case(const std::string& name, const std::string& toml);
+// A project file (relative to the source root).
+std::filesystem::path source_path(const std::string& relative);
+// The measured data folder shared with the project (../shared/data from the root).
+std::filesystem::path shared_data(const std::string& file);
+// Loads a case file from cases/, with some "[table] key = value" lines replaced.
+cases::CaseConfig load_project_case(const std::string& file);
+
+}  // namespace surfsph::testing
