@@ -33,6 +33,17 @@ Series read_csv_series(const std::filesystem::path& file) {
   return s;
 }
 
+Series rescaled(const Series& s, double t_scale, double y_origin, double y_scale) {
+  Series out;
+  out.t.reserve(s.size());
+  out.y.reserve(s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    out.t.push_back(s.t[k] * t_scale);
+    out.y.push_back((s.y[k] - y_origin) / y_scale);
+  }
+  return out;
+}
+
 double interpolate(const Series& s, double t) {
   if (s.t.empty()) throw std::invalid_argument("interpolate: empty series");
   if (t <= s.t.front()) return s.y.front();

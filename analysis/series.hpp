@@ -16,6 +16,10 @@ struct Series {
 // Reads the first two columns of a CSV file ('#' comment lines and one header line allowed).
 Series read_csv_series(const std::filesystem::path& file);
 
+// The series in other units: t' = t * t_scale, y' = (y - y_origin) / y_scale
+// (e.g. a dam-break front as T = t sqrt(g/H), X = (x - L)/H).
+Series rescaled(const Series& s, double t_scale, double y_origin, double y_scale);
+
 // Linear interpolation of s at t (clamped to the ends).
 double interpolate(const Series& s, double t);
 

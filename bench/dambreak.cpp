@@ -17,13 +17,7 @@ struct Scales {
 };
 
 analysis::Series to_dimensionless(const analysis::Series& front, const Scales& s) {
-  analysis::Series out;
-  const double t_scale = std::sqrt(s.g / s.H);
-  for (std::size_t k = 0; k < front.size(); ++k) {
-    out.t.push_back(front.t[k] * t_scale);
-    out.y.push_back((front.y[k] - s.L) / s.H);
-  }
-  return out;
+  return analysis::rescaled(front, std::sqrt(s.g / s.H), s.L, s.H);
 }
 
 // The measured front, or nothing (with a warning) when the file is missing: the speed

@@ -246,6 +246,7 @@ CaseConfig load_case(const std::filesystem::path& file) {
     double depth = 0;
     for (const auto& b : g.fluid) depth = std::max(depth, b.z1 - std::min(b.z0, g.bed_z(0.5 * (b.x0 + b.x1))));
     depth = fl.positive("c0_depth", depth);
+    s.depth = depth;
     if (has_c0) {
       s.c0 = fl.positive("c0");
     } else {

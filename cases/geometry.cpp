@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "sph/eos_tait.hpp"
@@ -26,27 +27,6 @@ std::vector<Vec> outline(const Geometry& g) {
 Vec left_normal(const Vec& a, const Vec& b) {
   const double dx = b[0] - a[0], dz = b[1] - a[1], l = std::hypot(dx, dz);
   return {-dz / l, dx / l};
-}
-
-// The outline offset by `d` along its left normal, with mitred joins, so that the layers
-// close at the corners without gaps.
-std::vector<Vec> offset(const std::vector<Vec>& pts, double d) {
-  std::vector<Vec> out;
-  const std::size_t n = pts.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i == 0 || i == n - 1) {
-      const Vec nrm = i == 0 ? left_normal(pts[0], pts[1]) : left_normal(pts[n - 2], pts[n - 1]);
-      out.push_back({pts[i][0] + d * nrm[0], pts[i][1] + d * nrm[1]});
-      continue;
-    }
-    const Vec n1 = left_normal(pts[i - 1], pts[i]), n2 = left_normal(pts[i], pts[i + 1]);
-    Vec m{n1[0] + n2[0], n1[1] + n2[1]};
-    const double ml = std::hypot(m[0], m[1]);
-    m = {m[0] / ml, m[1] / ml};
-    const double cos_half = m[0] * n1[0] + m[1] * n1[1];
-    out.push_back({pts[i][0] + d / cos_half * m[0], pts[i][1] + d / cos_half * m[1]});
-  }
-  return out;
 }
 
 double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
@@ -98,27 +78,57 @@ Scene build_scene(const CaseConfig& c) {
   }
   scene.fluid = P.size();
 
-  // walls: dynamic ones as `wall_layers` layers spaced dx (alternate layers shifted half
-  // a spacing), repulsive ones as one line on the wall at spacing Δb
+  // Walls. Dynamic ones: `wall_layers` layers of spacing dx outside the fluid. Along
+  // horizontal and vertical segments they are the fluid's own lattice continued through
+  // the wall (so wall and fluid rows line up and corners fill without gaps); along
+  // inclined segments, lines offset by (k + 1/2) dx. Repulsive ones: one line on the wall
+  // at spacing Δb.
   const bool dynamic = s.wall == sph::WallType::dynamic;
   const int layers = dynamic ? g.wall_layers : 1;
-  for (int k = 0; k < layers; ++k) {
-    const double depth = dynamic ? (k + 0.5) * dx : 0.0;
-    const std::vector<Vec> off = offset(line, -depth);
-    const double spacing = dynamic ? dx : s.wall_spacing;
-    const double shift = dynamic && (k % 2 == 1) ? 0.5 : 0.0;
-    for (std::size_t seg = 1; seg < off.size(); ++seg) {
-      const Vec a = off[seg - 1], b = off[seg];
-      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+  std::map<std::pair<long long, long long>, std::vector<Vec>> near;  // wall points by dx cell
+  auto add_wall = [&](double x, double z, const Vec& nrm) {
+    const long long cx = std::llround(std::floor(x / dx)), cz = std::llround(std::floor(z / dx));
+    for (long long i = cx - 1; i <= cx + 1; ++i)
+      for (long long j = cz - 1; j <= cz + 1; ++j) {
+        const auto it = near.find({i, j});
+        if (it == near.end()) continue;
+        for (const Vec& q : it->second)
+          if (std::hypot(q[0] - x, q[1] - z) < 0.5 * (dynamic ? dx : s.wall_spacing)) return;  // taken
+      }
+    near[{cx, cz}].push_back({x, z});
+    const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z, layers * dx)) : s.rho0;
+    P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, nrm[0], nrm[1]);
+  };
+  for (std::size_t seg = 1; seg < line.size(); ++seg) {
+    const Vec a = line[seg - 1], b = line[seg];
+    const Vec nrm = left_normal(a, b);
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const Vec tan{(b[0] - a[0]) / len, (b[1] - a[1]) / len};
+    const bool axis_aligned = std::abs(b[0] - a[0]) < 1e-12 || std::abs(b[1] - a[1]) < 1e-12;
+    if (dynamic && axis_aligned) {
+      const double depth = layers * dx;
+      const int i0 = static_cast<int>(std::floor((std::min(a[0], b[0]) - depth) / dx)) - 1;
+      const int i1 = static_cast<int>(std::ceil((std::max(a[0], b[0]) + depth) / dx)) + 1;
+      const int j0 = static_cast<int>(std::floor((std::min(a[1], b[1]) - depth) / dx)) - 1;
+      const int j1 = static_cast<int>(std::ceil((std::max(a[1], b[1]) + depth) / dx)) + 1;
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const double x = (i + 0.5) * dx, z = (j + 0.5) * dx;
+          const double st = (x - a[0]) * tan[0] + (z - a[1]) * tan[1];
+          const double sn = (x - a[0]) * nrm[0] + (z - a[1]) * nrm[1];
+          if (sn < 0 && sn >= -depth && st >= -depth && st <= len + depth) add_wall(x, z, nrm);
+        }
+      continue;
+    }
+    for (int k = 0; k < layers; ++k) {
+      const double off = dynamic ? (k + 0.5) * dx : 0.0;
+      const double spacing = dynamic ? dx : s.wall_spacing;
       const int n = std::max(1, static_cast<int>(std::lround(len / spacing)));
-      const Vec nrm = left_normal(line[seg - 1], line[seg]);
-      const bool last = seg + 1 == off.size();
+      const double shift = dynamic && (k % 2 == 1) ? 0.5 : 0.0;  // stagger alternate layers
       for (int i = 0; i <= n; ++i) {
         const double t = (i + shift) / n;
-        if (t > 1.0 + 1e-12 || (i == n && (!last || shift > 0))) continue;
-        const double x = a[0] + t * (b[0] - a[0]), z = a[1] + t * (b[1] - a[1]);
-        const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z, layers * dx)) : s.rho0;
-        P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, nrm[0], nrm[1]);
+        if (t > 1.0 + 1e-12) continue;
+        add_wall(a[0] + t * (b[0] - a[0]) - off * nrm[0], a[1] + t * (b[1] - a[1]) - off * nrm[1], nrm);
       }
     }
   }

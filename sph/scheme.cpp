@@ -47,7 +47,7 @@ std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (c.density == DensityTreatment::fourtakas2019)
     diff = DensityDiffusionFourtakas2019{diff_coef, eta2, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
   WallV wall = c.wall == WallType::dynamic ? WallV{BoundaryDynamicCrespo2007{}}
-                                           : WallV{BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing}};
+                                           : WallV{BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0}};
   const bool xsph_on = c.xsph_eps > 0.0;
 
   return std::visit(

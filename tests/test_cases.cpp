@@ -10,9 +10,10 @@
 using namespace surfsph;
 
 TEST(StillTank, StaysStillShortVersion) {
-  // cases/still_tank.toml at its resolution over 1 s (the case runs 5 s; bench/ reports it)
+  // cases/still_tank.toml at its resolution over 2 s after its 4 s settling (the case runs
+  // 5 s; `surfsph-bench still-tank` reports it)
   cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml");
-  c.t_end = 1.0;
+  c.t_end = 2.0;
   c.output.diagnostics_interval = 0.01;
   app::CaseRun run(c, {"", 2, false});
   const app::RunResult r = run.run();
@@ -43,11 +44,7 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   const app::RunResult r = run.run();
   const auto& blk = c.geometry.fluid.front();
   const double H = blk.z1 - blk.z0, L = blk.x1, g = c.solver.g;
-  analysis::Series sim;
-  for (std::size_t k = 0; k < r.front.size(); ++k) {
-    sim.t.push_back(r.front.t[k] * std::sqrt(g / H));
-    sim.y.push_back((r.front.y[k] - L) / H);
-  }
+  const analysis::Series sim = analysis::rescaled(r.front, std::sqrt(g / H), L, H);
   const analysis::Series exp = analysis::read_csv_series(surfsph::testing::shared_data("lobovsky2014_front_ETSIN_H0.300.csv"));
   const analysis::Misfit m = analysis::rms_misfit(exp, sim, 2.5);
   EXPECT_GT(m.points, 100u);
