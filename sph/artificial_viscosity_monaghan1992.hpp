@@ -10,9 +10,8 @@ struct ArtificialViscosityMonaghan1992 {
   static constexpr bool active = true;
   double alpha, h, eta2;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
-    const double vr = q.u_dot_r();
-    if (vr >= 0.0) return;
-    const double mu = h * vr / (q.r2 + eta2);
+    // branch-free: receding pairs (u_ab·r_ab >= 0) get mu = 0, so Π = 0
+    const double mu = h * std::min(q.u_dot_r(), 0.0) / (q.r2 + eta2);
     const double pi_ab = -alpha * 0.5 * (s.cs + P.cs[q.b]) * mu / (0.5 * (s.rho + P.rho[q.b]));
     const double f = -P.m[q.b] * pi_ab * q.F;
     acc.ax += f * q.rx;
