@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(surfsph VERSION 0.1.0 LANGUAGES CXX)
+project(surfsph VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 compiles a C probe
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +19,10 @@ find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+# serial HDF5 (pkg-config's hdf5 is the MPI build); FFTW has no CMake config
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 if(SURFSPH_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/case_run.hpp"
+#include "app/command_line.hpp"
 #include "cases/case_config.hpp"
 
 using namespace surfsph;
@@ -25,7 +26,7 @@ int cmd_check(const std::string& file) {
   std::printf("  c0             %.6g m/s\n", e.c0);
   std::printf("  time step      %.4g s at rest (CFL %.3g; the variable step shrinks as the flow speeds up)\n", e.dt, c.solver.cfl);
   std::printf("  cost           >= %.4g steps to t_end = %.4g s, %.4g force evaluations\n", e.steps, c.t_end, e.force_evaluations);
-  const double rate = 3.0e6;  // force evaluations per second on 2 cores, from bench/ (README)
+  const double rate = 4.5e6;  // force evaluations per second on 2 cores, as bench/ measures (README)
   std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
   return 0;
 }
@@ -58,20 +59,8 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   CLI::App* check = cli.add_subcommand("check", "Validate a case file and print its size and expected cost");
   check->add_option("case", check_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = cli.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  try {
+  return app::run_command_line(cli, argc, argv, [&] {
     if (*check) return cmd_check(check_file);
     return cmd_run(run_file, out, threads);
-  } catch (const cases::CaseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_line.hpp"
 #include "bench/bench.hpp"
 
 using namespace surfsph;
@@ -55,21 +56,9 @@ int main(int argc, char** argv) {
   add_dambreak(cli, dambreak);
   add_terms(cli, terms);
   add_still_tank(cli, still);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = cli.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
-  try {
+  return app::run_command_line(cli, argc, argv, [&] {
     if (*cli.get_subcommand("dambreak")) return bench::dambreak(dambreak);
     if (*cli.get_subcommand("terms")) return bench::terms(terms);
     return bench::still_tank(still);
-  } catch (const cases::CaseError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

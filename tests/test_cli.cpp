@@ -55,6 +55,7 @@ struct BadCase {
   const char* name;
   std::string toml;
   const char* expect_in_message;
+  friend void PrintTo(const BadCase& b, std::ostream* os) { *os << b.name; }
 };
 
 class CliRejects : public ::testing::TestWithParam<BadCase> {};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 #ifdef _OPENMP
@@ -84,6 +85,8 @@ TEST(Conservation, TotalEnergyInAnInviscidSloshingBox) {
     drift_max = std::max(drift_max, std::abs(d.total() - d0.total()));
     kinetic_max = std::max(kinetic_max, d.kinetic);
   }
+  std::printf("sloshing box: max |E - E0| / E0 = %.3e over 400 steps, max kinetic / E0 = %.3e\n",
+              drift_max / d0.total(), kinetic_max / d0.total());
   EXPECT_LT(drift_max, 1e-3 * d0.total()) << "E0 = " << d0.total() << " J/m";
   EXPECT_GT(kinetic_max, 0.02 * d0.total());  // a real exchange of potential and kinetic energy
 }
