@@ -39,7 +39,7 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   // at rest: the acoustic limit h/c0 or the gravity limit sqrt(h/g)
   const double dt_f = c.solver.g > 0 ? std::sqrt(c.solver.h / c.solver.g) : 1e30;
   e.dt = c.solver.fixed_dt > 0 ? c.solver.fixed_dt : c.solver.cfl * std::min(dt_f, c.solver.h / c.solver.c0);
-  e.steps = std::ceil(c.t_end / e.dt);
+  e.steps = std::ceil((c.settle + c.t_end) / e.dt);
   e.force_evaluations = 2.0 * e.steps * double(e.fluid + e.walls);
   return e;
 }

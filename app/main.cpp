@@ -25,7 +25,10 @@ int cmd_check(const std::string& file) {
   std::printf("  dx             %.6g m, h = %.6g m (h/dx = %.4g), kernel support %.6g m\n", c.solver.dx, e.h, e.h / c.solver.dx, 2 * e.h);
   std::printf("  c0             %.6g m/s\n", e.c0);
   std::printf("  time step      %.4g s at rest (CFL %.3g; the variable step shrinks as the flow speeds up)\n", e.dt, c.solver.cfl);
-  std::printf("  cost           >= %.4g steps to t_end = %.4g s, %.4g force evaluations\n", e.steps, c.t_end, e.force_evaluations);
+  char settle[64] = "";
+  if (c.settle > 0) std::snprintf(settle, sizeof settle, " after settling %.3g s", c.settle);
+  std::printf("  cost           >= %.4g steps to t_end = %.4g s%s, %.4g force evaluations\n", e.steps, c.t_end, settle,
+              e.force_evaluations);
   const double rate = 4.5e6;  // force evaluations per second on 2 cores, as bench/ measures (README)
   std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
   return 0;
