@@ -12,8 +12,7 @@ void apply(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scr
 }  // namespace
 
 void Particles::permute(const std::vector<int>& order) {
-  std::vector<double> sd;
-  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz}) apply(*a, order, sd);
+  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz}) apply(*a, order, scratch_);
   std::vector<Kind> sk;
   apply(kind, order, sk);
   std::vector<std::uint32_t> si;

@@ -38,6 +38,9 @@ struct Particles {
 
   // Re-orders every array so that new index i holds old index order[i].
   void permute(const std::vector<int>& order);
+
+ private:
+  std::vector<double> scratch_;  // reused by permute()
 };
 
 // Time derivatives from one force evaluation, and what the time step needs from it.

@@ -5,19 +5,23 @@
 namespace surfsph::sph {
 
 Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box)
-    : cfg_(cfg), P_(std::move(particles)), box_(box), cells_(box, make_scheme(cfg)->support()),
-      scheme_(make_scheme(cfg)), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
+    : cfg_(cfg), P_(std::move(particles)), box_(box), scheme_(make_scheme(cfg)),
+      cells_(box, scheme_->support()), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
   resort();
 }
 
+void Simulation::build_cells() {
+  skip_.resize(P_.size());
+  for (std::size_t i = 0; i < P_.size(); ++i) skip_[i] = P_.kind[i] == Kind::lost;
+  cells_.build(P_.x, P_.z, skip_);
+}
+
 void Simulation::resort() {
-  std::vector<std::uint8_t> skip(P_.size());
-  for (std::size_t i = 0; i < P_.size(); ++i) skip[i] = P_.kind[i] == Kind::lost;
-  cells_.build(P_.x, P_.z, skip);
-  std::vector<int> order = cells_.sorted();
+  build_cells();
+  order_.assign(cells_.sorted().begin(), cells_.sorted().end());
   for (std::size_t i = 0; i < P_.size(); ++i)
-    if (skip[i]) order.push_back(static_cast<int>(i));  // lost particles go to the end
-  P_.permute(order);
+    if (skip_[i]) order_.push_back(static_cast<int>(i));  // lost particles go to the end
+  P_.permute(order_);
   cells_current_ = false;
 }
 
@@ -54,9 +58,7 @@ void Simulation::mark_lost() {
 
 const grid::CellList& Simulation::current_cells() {
   if (!cells_current_) {
-    std::vector<std::uint8_t> skip(P_.size());
-    for (std::size_t i = 0; i < P_.size(); ++i) skip[i] = P_.kind[i] == Kind::lost;
-    cells_.build(P_.x, P_.z, skip);
+    build_cells();
     cells_current_ = true;
   }
   return cells_;

@@ -53,18 +53,21 @@ class Simulation {
 
  private:
   void resort();
+  void build_cells();
   void mark_lost();
 
   SolverConfig cfg_;
   Particles P_;
   grid::Box box_;
-  grid::CellList cells_;
   std::unique_ptr<Scheme> scheme_;
+  grid::CellList cells_;
   SymplecticIntegrator integrator_;
   TaitEos eos_;
   double time_ = 0, last_dt_ = 0;
   std::int64_t steps_ = 0;
   bool cells_current_ = false;
+  std::vector<std::uint8_t> skip_;  // scratch, kept to avoid allocating in the step loop
+  std::vector<int> order_;
 };
 
 }  // namespace surfsph::sph
