@@ -29,6 +29,12 @@ double bed_min(const cases::Geometry& g) {
 }
 }  // namespace
 
+double estimate_dt(const cases::CaseConfig& c) {
+  // at rest: the acoustic limit h/c0 or the gravity limit sqrt(h/g)
+  const double dt_f = c.solver.g > 0 ? std::sqrt(c.solver.h / c.solver.g) : 1e30;
+  return c.solver.fixed_dt > 0 ? c.solver.fixed_dt : c.solver.cfl * std::min(dt_f, c.solver.h / c.solver.c0);
+}
+
 CaseEstimate estimate(const cases::CaseConfig& c) {
   const cases::Scene scene = cases::build_scene(c);
   CaseEstimate e;
@@ -36,9 +42,7 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   e.walls = scene.walls;
   e.h = c.solver.h;
   e.c0 = c.solver.c0;
-  // at rest: the acoustic limit h/c0 or the gravity limit sqrt(h/g)
-  const double dt_f = c.solver.g > 0 ? std::sqrt(c.solver.h / c.solver.g) : 1e30;
-  e.dt = c.solver.fixed_dt > 0 ? c.solver.fixed_dt : c.solver.cfl * std::min(dt_f, c.solver.h / c.solver.c0);
+  e.dt = estimate_dt(c);
   e.steps = std::ceil((c.settle + c.t_end) / e.dt);
   e.force_evaluations = 2.0 * e.steps * double(e.fluid + e.walls);
   return e;
@@ -52,23 +56,23 @@ void CaseRun::set_up() {
 #endif
   cases::Scene scene = cases::build_scene(cfg_);
   sim_ = std::make_unique<sph::Simulation>(cfg_.solver, std::move(scene.particles), scene.box);
-  if (cfg_.settle > 0) {
-    // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
-    if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
-    while (sim_->time() < cfg_.settle) {
-      sim_->step();
-      sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
-    }
-    settle_steps_ = sim_->steps();
-    sim_->damp_velocities(0.0);
-    sim_->reset_clock();
-  }
   if (!opt_.out_dir.empty()) {
     std::filesystem::create_directories(opt_.out_dir);
     if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
     diag_file_ = std::fopen((opt_.out_dir / "diagnostics.csv").c_str(), "w");
     if (!diag_file_) throw std::runtime_error("cannot write " + (opt_.out_dir / "diagnostics.csv").string());
     std::fprintf(diag_file_, "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,u_max_m_per_s,lost,outside_tank,p_bed_Pa\n");
+  }
+  if (cfg_.settle > 0) {
+    // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
+    if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
+    while (sim_->time() < cfg_.settle && !(opt_.stop && *opt_.stop)) {
+      sim_->step();
+      sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
+    }
+    settle_steps_ = sim_->steps();
+    sim_->damp_velocities(0.0);
+    sim_->reset_clock();
   }
 }
 
@@ -155,8 +159,18 @@ RunResult CaseRun::run() {
 
   const double t0 = now_s();
   double last_progress = 0;
+  // a step this much below the resting one means the run has blown up
+  const double dt_floor = 1e-4 * estimate_dt(cfg_);
   while (sim_->time() < cfg_.t_end - 1e-12) {
+    if (opt_.stop && *opt_.stop) { r.status = "interrupted"; break; }
     sim_->step();
+    if (!(sim_->last_dt() > dt_floor)) {
+      char why[160];
+      std::snprintf(why, sizeof why, "failed: time step %.3g s collapsed (blow-up) at t = %.6g s, step %lld",
+                    sim_->last_dt(), sim_->time(), static_cast<long long>(sim_->steps()));
+      r.status = why;
+      break;
+    }
     if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
     if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
     if (sim_->time() >= next_output_ - 1e-12) write_output();
@@ -180,6 +194,7 @@ RunResult CaseRun::run() {
   r.energy_drift = (r.end.total() - r.start.total()) / std::max(1e-300, std::abs(r.start.total()));
   r.front = front_;
   r.diagnostics = diag_;
+  if (r.completed() && r.end.fluid == 0) r.status = "failed: every fluid particle left the domain";
   if (diag_file_) { std::fclose(diag_file_); diag_file_ = nullptr; }
   if (!opt_.out_dir.empty()) write_summary(r);
   return r;
@@ -188,6 +203,7 @@ RunResult CaseRun::run() {
 void CaseRun::write_summary(const RunResult& r) const {
   nlohmann::json j;
   j["case"] = cfg_.name;
+  j["status"] = r.status;
   j["case_file"] = std::filesystem::absolute(cfg_.file).string();
   j["scheme"] = sim_->scheme().description();
   j["t_end_s"] = sim_->time();

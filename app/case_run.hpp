@@ -1,6 +1,7 @@
 #pragma once
 // app/: wires the layers into the `surfsph` program. CaseRun is one run of a case; its
 // run() reads top to bottom: set up, step, output, summary.
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,9 @@ struct RunOptions {
   std::filesystem::path out_dir;  // empty: no files at all (tests, benchmarks)
   int threads = 0;                // 0: OpenMP's default
   bool progress = true;
+  // Polled between steps: when it turns true the run stops cleanly (outputs and summary
+  // written, status "interrupted"). The program sets it from SIGINT/SIGTERM.
+  const volatile std::sig_atomic_t* stop = nullptr;
 };
 
 // One row of diagnostics.csv.
@@ -31,6 +35,10 @@ struct DiagnosticsRow {
 };
 
 struct RunResult {
+  // "completed", "interrupted", or "failed: <why>" (the run stopped early; its outputs so
+  // far are kept)
+  std::string status = "completed";
+  bool completed() const { return status == "completed"; }
   double wall_s = 0;
   std::int64_t steps = 0, force_evaluations = 0;
   std::int64_t settle_steps = 0;  // steps spent settling before t = 0 (not timed)
@@ -51,6 +59,7 @@ struct CaseEstimate {
   double steps = 0, force_evaluations = 0;
 };
 CaseEstimate estimate(const cases::CaseConfig& c);
+double estimate_dt(const cases::CaseConfig& c);  // the time step at rest
 
 class CaseRun {
  public:

@@ -2,6 +2,7 @@
 //   surfsph run CASE.toml [--out DIR] [--threads N]
 //   surfsph check CASE.toml
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,10 @@
 using namespace surfsph;
 
 namespace {
+
+// The one piece of process-wide state: set by SIGINT/SIGTERM, polled by the run loop.
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void on_signal(int) { stop_requested = 1; }
 
 int cmd_check(const std::string& file) {
   const cases::CaseConfig c = cases::load_case(file);
@@ -38,14 +43,24 @@ int cmd_run(const std::string& file, std::string out, int threads) {
   cases::CaseConfig c = cases::load_case(file);  // throws before anything is written
   if (out.empty()) out = (std::filesystem::path("runs") / c.name).string();
   if (threads < 0) throw cases::CaseError("--threads: must be >= 0");
-  app::RunOptions opt{out, threads, true};
+  app::RunOptions opt{out, threads, true, &stop_requested};
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   std::fprintf(stderr, "[surfsph] running %s -> %s\n", c.name.c_str(), out.c_str());
   app::CaseRun run(std::move(c), opt);
   const app::RunResult r = run.run();
-  std::printf("done: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",
-              static_cast<long long>(r.steps), r.wall_s, r.force_evaluations_per_s(), r.threads, r.mass_drift,
+  std::printf("%s: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",
+              r.status.c_str(), static_cast<long long>(r.steps), r.wall_s, r.force_evaluations_per_s(), r.threads, r.mass_drift,
               r.energy_drift, r.lost);
   std::printf("outputs in %s (summary.json, particles.pvd)\n", std::filesystem::absolute(out).c_str());
+  if (r.status == "interrupted") {
+    std::fprintf(stderr, "[surfsph] interrupted at t = %.6g s: outputs so far are kept\n", run.simulation().time());
+    return 130;
+  }
+  if (!r.completed()) {
+    std::fprintf(stderr, "error: %s\n", r.status.c_str());
+    return 1;
+  }
   return 0;
 }
 

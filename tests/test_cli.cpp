@@ -19,9 +19,9 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
+Result run(const std::string& args, const std::string& prefix = "") {
   const auto log = std::filesystem::temp_directory_path() / "surfsph_cli_output.txt";
-  const std::string cmd = std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const std::string cmd = prefix + std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   std::stringstream s;
@@ -105,6 +105,31 @@ TEST(Cli, CheckPrintsSizeAndCost) {
   EXPECT_NE(r.output.find("100 fluid"), std::string::npos) << r.output;  // a 0.1 m square at dx = 0.01
   EXPECT_NE(r.output.find("c0"), std::string::npos);
   EXPECT_NE(r.output.find("time step"), std::string::npos);
+}
+
+TEST(Cli, InterruptedRunKeepsWhatItComputed) {
+  // SIGINT two seconds into a long run: exit 130, a summary saying so, and every output
+  // file written so far complete (the .pvd lists only finished .vtu files)
+  const auto file = surfsph::testing::write_case("interrupt", replace(replace(good, "t_end = 0.02", "t_end = 50.0"),
+                                                                      "output_interval = 0.01", "output_interval = 0.005"));
+  const auto out = file.parent_path() / "out";
+  const Result r = run("run " + file.string() + " --out " + out.string() + " --threads 1", "timeout --preserve-status -s INT 2 ");
+  EXPECT_EQ(r.code, 130) << r.output;
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["status"].get<std::string>(), "interrupted");
+  EXPECT_GT(j["steps"].get<int>(), 0);
+  const std::string py =
+      "import sys, xml.etree.ElementTree as ET, vtk\n"
+      "d = sys.argv[1]; n = 0\n"
+      "for s in ET.parse(d + '/particles.pvd').getroot().iter('DataSet'):\n"
+      "    r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(d + '/' + s.get('file')); r.Update()\n"
+      "    assert r.GetOutput().GetNumberOfPoints() > 100; n += 1\n"
+      "assert n >= 2, n\n"
+      "rows = open(d + '/diagnostics.csv').read().splitlines()\n"
+      "assert len(rows) >= 3 and all(len(x.split(',')) == 11 for x in rows), rows[-1]\n";
+  std::ofstream(out / "check.py") << py;
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + (out / "check.py").string() + " " + out.string()).c_str()), 0);
 }
 
 TEST(Cli, RunWritesSummaryAndReadableVtk) {
