@@ -12,6 +12,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+if [ ${#missing[@]} -gt 0 ] && [ "$(id -u)" -ne 0 ]; then
+  echo "[build.sh] missing packages: ${missing[*]}; run as root, or install them first" >&2
+  exit 2
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "[build.sh] installing: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
