@@ -285,6 +285,7 @@ CaseConfig load_case(const std::filesystem::path& file) {
     g.wall_layers = static_cast<int>(b.integer("layers", 1, 8, 2));
     s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
     if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");
+    if (s.wall_spacing < 0.1 * s.dx) b.fail("repulsive_spacing", "must be at least dx/10 (it sets the number of wall particles)");
     b.finish();
   }
   {
