@@ -22,11 +22,6 @@ double now_s() {
   using clk = std::chrono::steady_clock;
   return std::chrono::duration<double>(clk::now().time_since_epoch()).count();
 }
-double bed_min(const cases::Geometry& g) {
-  double z = g.bed.front()[1];
-  for (const auto& p : g.bed) z = std::min(z, p[1]);
-  return z;
-}
 }  // namespace
 
 double estimate_dt(const cases::CaseConfig& c) {
@@ -104,7 +99,7 @@ void CaseRun::record_front() {
 
 void CaseRun::record_diagnostics() {
   const cases::Geometry& g = cfg_.geometry;
-  DiagnosticsRow row{sim_->time(), sim_->last_dt(), sim_->steps(), sim_->diagnostics(bed_min(g)), 0.0,
+  DiagnosticsRow row{sim_->time(), sim_->last_dt(), sim_->steps(), sim_->diagnostics(g.bed_min()), 0.0,
                      cases::count_outside_tank(sim_->particles(), g)};
   const sph::Particles& P = sim_->particles();
   const double reach = 1.5 * cfg_.solver.dx, rho0 = cfg_.solver.rho0, grav = cfg_.solver.g;
@@ -149,7 +144,7 @@ void CaseRun::report_progress(double wall_s, bool final) {
 RunResult CaseRun::run() {
   set_up();
   RunResult r;
-  r.start = sim_->diagnostics(bed_min(cfg_.geometry));
+  r.start = sim_->diagnostics(cfg_.geometry.bed_min());
   const std::size_t n_total = sim_->particles().size();
   r.walls = sim_->particles().count(sph::Kind::wall);
   r.fluid = n_total - r.walls;
@@ -180,7 +175,7 @@ RunResult CaseRun::run() {
   r.wall_s = now_s() - t0;
   report_progress(r.wall_s, true);
 
-  r.end = sim_->diagnostics(bed_min(cfg_.geometry));
+  r.end = sim_->diagnostics(cfg_.geometry.bed_min());
   r.steps = sim_->steps();
   r.settle_steps = settle_steps_;
   r.force_evaluations = sim_->force_evaluations();

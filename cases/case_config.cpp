@@ -179,6 +179,12 @@ double Geometry::bed_z(double x) const {
   return bed.back()[1];
 }
 
+double Geometry::bed_min() const {
+  double z = bed.empty() ? 0.0 : bed.front()[1];
+  for (const auto& p : bed) z = std::min(z, p[1]);
+  return z;
+}
+
 CaseConfig load_case(const std::filesystem::path& file) {
   const std::string fname = file.string();
   if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");

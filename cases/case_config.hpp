@@ -30,6 +30,7 @@ struct Geometry {
   std::vector<FluidBlock> fluid;
   int wall_layers = 2;                     // dynamic boundaries
   double bed_z(double x) const;            // piecewise-linear bed height
+  double bed_min() const;                  // lowest bed point
 };
 
 struct OutputConfig {

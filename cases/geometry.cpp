@@ -135,8 +135,7 @@ Scene build_scene(const CaseConfig& c) {
   scene.walls = P.size() - scene.fluid;
 
   const double margin = (layers + 2) * dx;
-  double bed_min = g.tank_height;
-  for (const auto& p : g.bed) bed_min = std::min(bed_min, p[1]);
+  const double bed_min = g.bed_min();
   // open top: splashes may rise well above the tank before falling back in
   scene.box = {-margin, bed_min - margin, g.tank_length + margin, bed_min + 2.0 * g.tank_height + 1.0};
   return scene;

@@ -83,6 +83,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"wrong_type", replace(good, "dx = 0.01", "dx = \"fine\""), "key 'sph.dx': must be a number"},
         BadCase{"bad_choice", replace(good, "dx = 0.01", "dx = 0.01\nkernel = \"gauss\""), "key 'sph.kernel': must be one of"},
         BadCase{"malformed", good + "\n[time\n", "not a valid TOML file"},
+        BadCase{"repulsive_spacing", good + "[boundary]\ntype = \"repulsive\"\nrepulsive_spacing = 1e-9\n",
+                "key 'boundary.repulsive_spacing': must be at least dx/10"},
         BadCase{"missing_key", replace(good, "tank_length = 0.4\n", ""), "key 'geometry.tank_length': missing"}),
     [](const auto& info) { return std::string(info.param.name); });
 
