@@ -41,11 +41,14 @@ double distance_to_outline(const Vec& p, const std::vector<Vec>& pts) {
   return d;
 }
 
-// Hydrostatic pressure under the free surface of the block that covers x (0 if none).
-double hydrostatic_pressure(const Geometry& g, double rho0, double grav, double x, double z, double reach) {
+// Hydrostatic pressure at a wall particle: that of the water it holds up, taken at the
+// nearest point of the tank interior (side walls outside [0, L] take the pressure of the
+// fluid beside them); 0 under a dry bed, so a dry bed does not push the fluid away.
+double hydrostatic_pressure(const Geometry& g, double rho0, double grav, double x, double z) {
+  const double x_in = std::clamp(x, 0.0, g.tank_length);
   double p = 0;
   for (const auto& b : g.fluid)
-    if (x >= b.x0 - reach && x <= b.x1 + reach && z < b.z1) p = std::max(p, rho0 * grav * (b.z1 - z));
+    if (x_in >= b.x0 && x_in <= b.x1 && z < b.z1) p = std::max(p, rho0 * grav * (b.z1 - z));
   return p;
 }
 
@@ -96,7 +99,7 @@ Scene build_scene(const CaseConfig& c) {
           if (std::hypot(q[0] - x, q[1] - z) < 0.5 * (dynamic ? dx : s.wall_spacing)) return;  // taken
       }
     near[{cx, cz}].push_back({x, z});
-    const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z, layers * dx)) : s.rho0;
+    const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z)) : s.rho0;
     P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, nrm[0], nrm[1]);
   };
   for (std::size_t seg = 1; seg < line.size(); ++seg) {
