@@ -54,9 +54,10 @@ void CaseRun::set_up() {
   if (!opt_.out_dir.empty()) {
     std::filesystem::create_directories(opt_.out_dir);
     if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
-    diag_file_ = std::fopen((opt_.out_dir / "diagnostics.csv").c_str(), "w");
-    if (!diag_file_) throw std::runtime_error("cannot write " + (opt_.out_dir / "diagnostics.csv").string());
-    std::fprintf(diag_file_, "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,u_max_m_per_s,lost,outside_tank,p_bed_Pa\n");
+    diag_log_ = CsvLog(opt_.out_dir / "diagnostics.csv",
+                       "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,"
+                       "u_max_m_per_s,lost,outside_tank,p_bed_Pa");
+    if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", "t_s,x_front_m");
   }
   if (cfg_.settle > 0) {
     // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
@@ -94,6 +95,7 @@ void CaseRun::record_front() {
     if (P.kind[a] == sph::Kind::fluid) x_front = std::max(x_front, P.x[a]);
   front_.t.push_back(sim_->time());
   front_.y.push_back(x_front);
+  front_log_.row("%.6f,%.6f", sim_->time(), x_front);
   next_front_ = front_.t.size() * cfg_.output.front_interval;
 }
 
@@ -115,13 +117,9 @@ void CaseRun::record_diagnostics() {
   row.p_bed = n ? sum / n : 0.0;
   outside_max_ = std::max(outside_max_, row.outside_tank);
   diag_.push_back(row);
-  if (diag_file_) {
-    const sph::Diagnostics& d = row.d;
-    std::fprintf(diag_file_, "%.6f,%lld,%.4e,%.9e,%.9e,%.9e,%.9e,%.6e,%zu,%zu,%.6e\n", row.t,
-                 static_cast<long long>(row.steps), row.dt, d.kinetic, d.potential, d.internal, d.total(), d.u_max,
-                 d.lost, row.outside_tank, row.p_bed);
-    std::fflush(diag_file_);  // a killed run keeps every row written so far
-  }
+  const sph::Diagnostics& d = row.d;
+  diag_log_.row("%.6f,%lld,%.4e,%.9e,%.9e,%.9e,%.9e,%.6e,%zu,%zu,%.6e", row.t, static_cast<long long>(row.steps),
+                row.dt, d.kinetic, d.potential, d.internal, d.total(), d.u_max, d.lost, row.outside_tank, row.p_bed);
   next_diag_ = diag_.size() * cfg_.output.diagnostics_interval;
 }
 
@@ -190,7 +188,8 @@ RunResult CaseRun::run() {
   r.front = front_;
   r.diagnostics = diag_;
   if (r.completed() && r.end.fluid == 0) r.status = "failed: every fluid particle left the domain";
-  if (diag_file_) { std::fclose(diag_file_); diag_file_ = nullptr; }
+  diag_log_.close();
+  front_log_.close();
   if (!opt_.out_dir.empty()) write_summary(r);
   return r;
 }
@@ -216,16 +215,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["particles_lost"] = r.lost;
   j["fluid_outside_tank_max"] = r.outside_tank_max;
   j["max_speed_end_m_per_s"] = r.end.u_max;
-  if (!r.front.t.empty()) {
-    std::string csv = "t_s,x_front_m\n";
-    char line[96];
-    for (std::size_t k = 0; k < r.front.size(); ++k) {
-      std::snprintf(line, sizeof line, "%.6f,%.6f\n", r.front.t[k], r.front.y[k]);
-      csv += line;
-    }
-    viz::write_atomically(opt_.out_dir / "front.csv", csv);
-    j["front_file"] = "front.csv";
-  }
+  if (!r.front.t.empty()) j["front_file"] = "front.csv";
   if (pvd_) j["particles_pvd"] = "particles.pvd";
   j["diagnostics_file"] = "diagnostics.csv";
   viz::write_atomically(opt_.out_dir / "summary.json", j.dump(2) + "\n");

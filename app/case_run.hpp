@@ -10,6 +10,7 @@
 #include <string>
 
 #include "analysis/series.hpp"
+#include "app/csv_log.hpp"
 #include "cases/case_config.hpp"
 #include "sph/simulation.hpp"
 #include "viz/pvd_collection.hpp"
@@ -64,9 +65,6 @@ double estimate_dt(const cases::CaseConfig& c);  // the time step at rest
 class CaseRun {
  public:
   CaseRun(cases::CaseConfig cfg, RunOptions opt);
-  ~CaseRun() { if (diag_file_) std::fclose(diag_file_); }
-  CaseRun(const CaseRun&) = delete;
-  CaseRun& operator=(const CaseRun&) = delete;
   RunResult run();
   const sph::Simulation& simulation() const { return *sim_; }
 
@@ -84,7 +82,7 @@ class CaseRun {
   std::optional<viz::PvdCollection> pvd_;
   int output_index_ = 0;
   double next_output_ = 0, next_front_ = 0, next_diag_ = 0, next_log_wall_ = 0;
-  std::FILE* diag_file_ = nullptr;
+  CsvLog diag_log_, front_log_;
   std::vector<DiagnosticsRow> diag_;
   std::size_t outside_max_ = 0;
   std::int64_t settle_steps_ = 0;
