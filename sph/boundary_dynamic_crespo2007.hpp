@@ -3,7 +3,7 @@
 // particles that do not move but carry density (continuity with their fluid neighbours)
 // and Tait pressure; the fluid sees them through the same continuity, pressure-gradient
 // and viscosity terms as fluid neighbours. Their density is kept >= rho0 so that walls
-// never pull fluid in (as DualSPHysics does).
+// never pull fluid in (as DualSPHysics does); the integrator applies that floor.
 #include "sph/continuity.hpp"
 #include "sph/pressure_gradient.hpp"
 
@@ -26,7 +26,6 @@ struct BoundaryDynamicCrespo2007 {
   void wall_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
     Continuity{}(P, s, q, acc);
   }
-  static double clamp_wall_density(double rho, double rho0) { return rho < rho0 ? rho0 : rho; }
 };
 
 }  // namespace surfsph::sph

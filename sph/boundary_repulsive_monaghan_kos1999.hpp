@@ -48,7 +48,6 @@ struct BoundaryRepulsiveMonaghanKos1999 {
     acc.az += f * nz;
   }
   void wall_side(const ParticleView&, const Self&, const Pair&, Acc&) const {}
-  static double clamp_wall_density(double rho, double) { return rho; }
 };
 
 }  // namespace surfsph::sph

@@ -11,6 +11,12 @@ void apply(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scr
 }
 }  // namespace
 
+void index_particles(const Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip) {
+  skip.resize(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) skip[i] = P.kind[i] == Kind::lost;
+  cells.build(P.x, P.z, skip);
+}
+
 void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz}) apply(*a, order, scratch_);
   std::vector<Kind> sk;

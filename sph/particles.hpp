@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "grid/cell_list.hpp"
+
 namespace surfsph::sph {
 
 enum class Kind : std::uint8_t {
@@ -42,6 +44,9 @@ struct Particles {
  private:
   std::vector<double> scratch_;  // reused by permute()
 };
+
+// Builds `cells` on every particle that is not lost (`skip` is reused scratch).
+void index_particles(const Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip);
 
 // Time derivatives from one force evaluation, and what the time step needs from it.
 struct Rates {

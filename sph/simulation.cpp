@@ -10,14 +10,8 @@ Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid:
   resort();
 }
 
-void Simulation::build_cells() {
-  skip_.resize(P_.size());
-  for (std::size_t i = 0; i < P_.size(); ++i) skip_[i] = P_.kind[i] == Kind::lost;
-  cells_.build(P_.x, P_.z, skip_);
-}
-
 void Simulation::resort() {
-  build_cells();
+  index_particles(P_, cells_, skip_);
   order_.assign(cells_.sorted().begin(), cells_.sorted().end());
   for (std::size_t i = 0; i < P_.size(); ++i)
     if (skip_[i]) order_.push_back(static_cast<int>(i));  // lost particles go to the end
@@ -58,7 +52,7 @@ void Simulation::mark_lost() {
 
 const grid::CellList& Simulation::current_cells() {
   if (!cells_current_) {
-    build_cells();
+    index_particles(P_, cells_, skip_);
     cells_current_ = true;
   }
   return cells_;

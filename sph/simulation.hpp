@@ -53,7 +53,6 @@ class Simulation {
 
  private:
   void resort();
-  void build_cells();
   void mark_lost();
 
   SolverConfig cfg_;

@@ -5,21 +5,15 @@
 
 namespace surfsph::sph {
 
-void SymplecticIntegrator::rebuild(const Particles& P, grid::CellList& cells) {
-  const std::size_t n = P.size();
-  skip_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) skip_[i] = P.kind[i] == Kind::lost;
-  cells.build(P.x, P.z, skip_);
-}
-
 double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme) {
   const int n = static_cast<int>(P.size());
   const double rho0 = cfg_.rho0;
   auto wall_rho = [&](double rho) {
-    return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;  // see boundary_dynamic_crespo2007.hpp
+    // dynamic walls never drop below rho0, so they never pull fluid in (boundary_dynamic_crespo2007.hpp)
+    return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;
   };
 
-  rebuild(P, cells);
+  index_particles(P, cells, skip_);
   scheme.evaluate(P, cells, rates_);
   double dt = cfg_.fixed_dt;
   if (dt <= 0.0) {
@@ -43,7 +37,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     }
   }
 
-  rebuild(P, cells);
+  index_particles(P, cells, skip_);
   scheme.evaluate(P, cells, rates_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

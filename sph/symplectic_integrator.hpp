@@ -24,7 +24,6 @@ class SymplecticIntegrator {
   const Rates& last_rates() const { return rates_; }
 
  private:
-  void rebuild(const Particles& P, grid::CellList& cells);
   SolverConfig cfg_;
   Rates rates_;
   std::vector<double> x0_, z0_, u0_, w0_, rho0_;
