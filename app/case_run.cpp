@@ -13,6 +13,7 @@
 #endif
 
 #include "cases/geometry.hpp"
+#include "viz/grid_vti.hpp"
 #include "viz/particle_vtu.hpp"
 
 namespace surfsph::app {
@@ -59,6 +60,19 @@ void CaseRun::set_up() {
                        "u_max_m_per_s,lost,outside_tank,p_bed_Pa");
     if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", "t_s,x_front_m");
   }
+  const coupling::CouplingConfig& cc = cfg_.coupling;
+  if (cc.grid.enabled || !cc.gauges.gauges.empty()) {
+    const cases::Geometry geo = cfg_.geometry;
+    coupler_.emplace(cc, cfg_.solver, [geo](double x) { return geo.bed_z(x); }, geo.tank_length);
+    if (!opt_.out_dir.empty()) {
+      if (coupler_->has_gauges()) gauge_rec_.emplace(opt_.out_dir / "gauges.h5", *coupler_, cfg_.name);
+      if (cc.grid.enabled && cc.grid.interval > 0) grid_rec_.emplace(opt_.out_dir / "grid.h5", *coupler_, cfg_.name);
+      if (cc.grid.enabled && cc.grid.vti_interval > 0) {
+        std::filesystem::create_directories(opt_.out_dir / "grid");
+        grid_pvd_.emplace(opt_.out_dir / "grid.pvd");
+      }
+    }
+  }
   if (cfg_.settle > 0) {
     // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
     if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
@@ -73,6 +87,7 @@ void CaseRun::set_up() {
 }
 
 void CaseRun::write_output() {
+  const double t0 = now_s();
   if (pvd_) {
     const bool vort = std::find(cfg_.output.particle_fields.begin(), cfg_.output.particle_fields.end(), "vorticity") !=
                       cfg_.output.particle_fields.end();
@@ -86,6 +101,56 @@ void CaseRun::write_output() {
   }
   ++output_index_;
   next_output_ = output_index_ * cfg_.output_interval;
+  output_wall_ += now_s() - t0;
+}
+
+void CaseRun::sample_coupling(bool final) {
+  if (!coupler_) return;
+  const double t = sim_->time(), eps = 1e-12;
+  const coupling::CouplingConfig& cc = coupler_->config();
+  if (coupler_->has_gauges() && t >= next_gauge_ - eps) {
+    const auto& samples = coupler_->sample_gauges(*sim_);
+    const double t0 = now_s();
+    if (gauge_rec_) gauge_rec_->record(t, samples);
+    output_wall_ += now_s() - t0;
+    ++gauge_samples_;
+    next_gauge_ = gauge_samples_ * cc.gauges.interval;
+  }
+  const bool h5 = cc.grid.enabled && cc.grid.interval > 0 && t >= next_grid_ - eps;
+  const bool vti = cc.grid.enabled && cc.grid.vti_interval > 0 && t >= next_vti_ - eps;
+  if (h5 || vti) {
+    const grid::NodeFields& f = coupler_->sample_grid(*sim_);
+    const double t0 = now_s();
+    if (h5) {
+      if (grid_rec_) grid_rec_->record(t, f);
+      ++grid_samples_;
+      next_grid_ = grid_samples_ * cc.grid.interval;
+    }
+    if (vti) {
+      if (grid_pvd_) {
+        char name[64];
+        std::snprintf(name, sizeof name, "grid_%05d.vti", vti_index_);
+        viz::write_grid_vti(opt_.out_dir / "grid" / name, f, t);
+        grid_pvd_->add(t, std::string("grid/") + name);
+      }
+      ++vti_index_;
+      next_vti_ = vti_index_ * cc.grid.vti_interval;
+    }
+    output_wall_ += now_s() - t0;
+  }
+  flush_series(final);
+}
+
+// HDF5 series are flushed at most once a wall-clock second (and at the end): a run killed
+// at any moment keeps every sample up to its last flush.
+void CaseRun::flush_series(bool force) {
+  const double now = now_s();
+  if (!force && now - last_flush_wall_ < 1.0) return;
+  const double t0 = now;
+  if (gauge_rec_) gauge_rec_->flush();
+  if (grid_rec_) grid_rec_->flush();
+  last_flush_wall_ = now_s();
+  output_wall_ += last_flush_wall_ - t0;
 }
 
 void CaseRun::record_front() {
@@ -151,6 +216,8 @@ RunResult CaseRun::run() {
   record_diagnostics();
 
   const double t0 = now_s();
+  output_wall_ = 0;
+  sample_coupling(false);
   double last_progress = 0;
   // a step this much below the resting one means the run has blown up
   const double dt_floor = 1e-4 * estimate_dt(cfg_);
@@ -167,10 +234,16 @@ RunResult CaseRun::run() {
     if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
     if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
     if (sim_->time() >= next_output_ - 1e-12) write_output();
+    sample_coupling(false);
     const double wall = now_s() - t0;
     if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
   }
+  flush_series(true);
   r.wall_s = now_s() - t0;
+  r.output_wall_s = output_wall_;
+  if (coupler_) r.coupling_wall_s = coupler_->wall_s();
+  r.grid_samples = grid_samples_;
+  r.gauge_samples = gauge_samples_;
   report_progress(r.wall_s, true);
 
   r.end = sim_->diagnostics(cfg_.geometry.bed_min());
@@ -190,6 +263,8 @@ RunResult CaseRun::run() {
   if (r.completed() && r.end.fluid == 0) r.status = "failed: every fluid particle left the domain";
   diag_log_.close();
   front_log_.close();
+  if (gauge_rec_) gauge_rec_->close();
+  if (grid_rec_) grid_rec_->close();
   if (!opt_.out_dir.empty()) write_summary(r);
   return r;
 }
@@ -217,6 +292,16 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["max_speed_end_m_per_s"] = r.end.u_max;
   if (!r.front.t.empty()) j["front_file"] = "front.csv";
   if (pvd_) j["particles_pvd"] = "particles.pvd";
+  if (coupler_) {
+    j["coupling"] = {{"wall_s", r.coupling_wall_s},
+                     {"fraction_of_solver", r.coupling_fraction()},
+                     {"grid_samples", r.grid_samples},
+                     {"gauge_samples", r.gauge_samples}};
+    if (gauge_rec_) j["gauges_file"] = "gauges.h5";
+    if (grid_rec_) j["grid_file"] = "grid.h5";
+    if (grid_pvd_) j["grid_pvd"] = "grid.pvd";
+  }
+  j["output_wall_s"] = r.output_wall_s;
   j["diagnostics_file"] = "diagnostics.csv";
   viz::write_atomically(opt_.out_dir / "summary.json", j.dump(2) + "\n");
 }

@@ -12,6 +12,7 @@
 #include "analysis/series.hpp"
 #include "app/csv_log.hpp"
 #include "cases/case_config.hpp"
+#include "coupling/coupler.hpp"
 #include "sph/simulation.hpp"
 #include "viz/pvd_collection.hpp"
 
@@ -49,6 +50,14 @@ struct RunResult {
   sph::Diagnostics start, end;
   analysis::Series front;  // t, max x of the fluid (if the case records it)
   std::vector<DiagnosticsRow> diagnostics;  // every diagnostics_interval
+  double coupling_wall_s = 0;  // projecting onto the grid and gauges
+  double output_wall_s = 0;    // writing files
+  std::int64_t grid_samples = 0, gauge_samples = 0;
+  // projection time over the solver's own time (wall minus projection and writing)
+  double coupling_fraction() const {
+    const double solver = wall_s - coupling_wall_s - output_wall_s;
+    return solver > 0 ? coupling_wall_s / solver : 0;
+  }
   double force_evaluations_per_s() const { return wall_s > 0 ? double(fluid + walls) * force_evaluations / wall_s : 0; }
   double particle_steps_per_s() const { return wall_s > 0 ? double(fluid + walls) * steps / wall_s : 0; }
 };
@@ -67,12 +76,15 @@ class CaseRun {
   CaseRun(cases::CaseConfig cfg, RunOptions opt);
   RunResult run();
   const sph::Simulation& simulation() const { return *sim_; }
+  const coupling::Coupler* coupler() const { return coupler_ ? &*coupler_ : nullptr; }
 
  private:
   void set_up();
   void write_output();
   void record_front();
   void record_diagnostics();
+  void sample_coupling(bool final);
+  void flush_series(bool force);
   void report_progress(double wall_s, bool final);
   void write_summary(const RunResult& r) const;
 
@@ -88,6 +100,14 @@ class CaseRun {
   std::int64_t settle_steps_ = 0;
   analysis::Series front_;
   std::vector<double> vorticity_;
+  // the Eulerian side (absent when the case has neither grid nor gauges)
+  std::optional<coupling::Coupler> coupler_;
+  std::optional<coupling::GaugeRecorder> gauge_rec_;
+  std::optional<coupling::GridRecorder> grid_rec_;
+  std::optional<viz::PvdCollection> grid_pvd_;
+  double next_gauge_ = 0, next_grid_ = 0, next_vti_ = 0, last_flush_wall_ = 0, output_wall_ = 0;
+  std::int64_t grid_samples_ = 0, gauge_samples_ = 0;
+  int vti_index_ = 0;
 };
 
 }  // namespace surfsph::app

@@ -1,3 +1,3 @@
 # cases: case files (TOML) and the particle set-up they describe.
 add_library(surfsph_cases STATIC case_config.cpp geometry.cpp)
-target_link_libraries(surfsph_cases PUBLIC surfsph_sph toml11::toml11)
+target_link_libraries(surfsph_cases PUBLIC surfsph_sph surfsph_coupling toml11::toml11)

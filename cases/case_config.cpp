@@ -185,6 +185,88 @@ double Geometry::bed_min() const {
   return z;
 }
 
+namespace {
+
+// A [lo, hi] pair, defaulting to `def`, within [min, max].
+std::array<double, 2> range_key(Section& s, const std::string& key, std::array<double, 2> def, double min, double max) {
+  if (!s.has(key)) return def;
+  const auto v = s.numbers(key, 2);
+  if (!(v[1] > v[0])) s.fail(key, "must be [min, max] with max > min");
+  if (v[0] < min - 1e-12 || v[1] > max + 1e-12)
+    s.fail(key, "must lie within [" + describe(min) + ", " + describe(max) + "] (the tank)");
+  return {v[0], v[1]};
+}
+
+std::vector<std::string> field_list(Section& s, const std::string& key, const std::vector<std::string>& def,
+                                    bool gauge) {
+  const std::vector<std::string> v = s.strings(key, def);
+  const auto& known = coupling::known_fields();
+  for (const std::string& f : v) {
+    if (std::find(known.begin(), known.end(), f) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      s.fail(key, "unknown field \"" + f + "\" (known: " + list + ")");
+    }
+    if (gauge && (f == "vorticity" || f == "strain_rate"))
+      s.fail(key, "\"" + f + "\" needs neighbours across x and is a grid field; gauges take vorticity_particles");
+  }
+  if (v.empty()) s.fail(key, "must name at least one field");
+  return v;
+}
+
+// [coupling], [grid] and [gauges]: the Eulerian outputs (coupling/coupler.hpp).
+void read_coupling(Section& top, CaseConfig& c) {
+  const Geometry& g = c.geometry;
+  coupling::CouplingConfig& cc = c.coupling;
+  {
+    Section s = top.table("coupling");
+    cc.complete_kernel_sum = s.in_range("complete_kernel_sum", 0.5, 1.0, 0.97);
+    cc.interior = s.choice("interior", {"convolution", "shepard"}, "convolution") == "shepard" ? coupling::Interior::shepard
+                                                                                           : coupling::Interior::convolution;
+    s.finish();
+  }
+  if (top.has("grid")) {
+    Section s = top.table("grid");
+    coupling::GridConfig& gr = cc.grid;
+    gr.enabled = true;
+    const auto x = range_key(s, "x", {0.0, g.tank_length}, 0.0, g.tank_length);
+    const auto z = range_key(s, "z", {g.bed_min(), g.tank_height}, g.bed_min(), g.tank_height);
+    gr.x_min = x[0]; gr.x_max = x[1]; gr.z_min = z[0]; gr.z_max = z[1];
+    gr.spacing = s.positive("spacing", c.solver.dx);
+    if (gr.spacing < 0.1 * c.solver.dx) s.fail("spacing", "must be at least dx/10 (finer nodes see no more detail)");
+    const double nodes = ((x[1] - x[0]) / gr.spacing + 1) * ((z[1] - z[0]) / gr.spacing + 1);
+    if (nodes > 5e7) s.fail("spacing", "gives " + describe(nodes) + " nodes (at most 5e7)");
+    gr.fields = field_list(s, "fields", gr.fields, false);
+    gr.interval = s.in_range("interval", 0.0, c.t_end, 0.0);
+    gr.vti_interval = s.in_range("vti_interval", 0.0, c.t_end, c.output_interval);
+    if (gr.interval == 0 && gr.vti_interval == 0) s.fail("interval", "grid.interval and grid.vti_interval are both 0: the grid would never be written");
+    s.finish();
+  }
+  {
+    Section s = top.table("gauges");
+    coupling::GaugesConfig& ga = cc.gauges;
+    ga.interval = s.in_range("interval", 0.0, c.t_end, std::min(0.01, c.t_end));
+    if (s.has("points") && !(ga.interval > 0)) s.fail("interval", "must be > 0");
+    ga.z_top = s.in_range("z_top", g.bed_min(), g.tank_height, g.tank_height);
+    ga.fields = field_list(s, "fields", ga.fields, true);
+    std::set<std::string> names;
+    for (Section& p : s.tables("points")) {
+      coupling::GaugeSpec gs;
+      gs.name = p.string("name", "");
+      if (gs.name.empty() || gs.name.find_first_of("/. ") != std::string::npos)
+        p.fail("name", "must be a non-empty name without '/', '.' or spaces");
+      if (!names.insert(gs.name).second) p.fail("name", "gauge \"" + gs.name + "\" is given twice");
+      gs.x = p.in_range("x", 0.0, g.tank_length, std::nullopt);
+      if (ga.z_top <= g.bed_z(gs.x)) p.fail("x", "the gauge's bed lies above gauges.z_top");
+      p.finish();
+      ga.gauges.push_back(gs);
+    }
+    s.finish();
+  }
+}
+
+}  // namespace
+
 CaseConfig load_case(const std::filesystem::path& file) {
   const std::string fname = file.string();
   if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");
@@ -320,6 +402,7 @@ CaseConfig load_case(const std::filesystem::path& file) {
     if (c.output.diagnostics_interval == 0) c.output.diagnostics_interval = c.output_interval;
     o.finish();
   }
+  read_coupling(top, c);
   top.finish();
   return c;
 }

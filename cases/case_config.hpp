@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/coupler.hpp"
 #include "sph/config.hpp"
 
 namespace surfsph::cases {
@@ -52,6 +53,7 @@ struct CaseConfig {
   // equilibrium with damped velocities (0: none). See README, "Still water".
   double settle = 0, settle_damping_time = 0.01;
   OutputConfig output;
+  coupling::CouplingConfig coupling;  // grid and gauges
 };
 
 CaseConfig load_case(const std::filesystem::path& file);

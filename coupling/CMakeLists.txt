@@ -1,6 +1,4 @@
-# coupling: particles projected onto the background grid and gauges (SPEC §3), filled by
-# the coupling issue. Until then it only builds.
-add_library(surfsph_coupling INTERFACE)
-target_include_directories(surfsph_coupling INTERFACE ${PROJECT_SOURCE_DIR})
-# HDF5 for the gauge and grid series of the coupling issue
-target_link_libraries(surfsph_coupling INTERFACE surfsph_sph surfsph_grid HDF5::HDF5)
+# coupling: particles projected onto the background grid and the gauges every output step
+# (SPEC §3), and the HDF5 series that keep the samples.
+add_library(surfsph_coupling STATIC projector.cpp gauges.cpp coupler.cpp recorders.cpp)
+target_link_libraries(surfsph_coupling PUBLIC surfsph_sph surfsph_grid)

@@ -20,7 +20,8 @@ class Scheme {
   virtual void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) = 0;
   // Shepard density filter: rho_a <- Σ_b m_b W_ab / Σ_b V_b W_ab (fluid particles).
   virtual void shepard_filter(Particles& P, const grid::CellList& cells) = 0;
-  // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2), fluid only.
+  // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2) over fluid
+  // neighbours, with the kernel-gradient correction (vorticity_bonet_lok1999.hpp).
   virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;
   virtual double support() const = 0;
   virtual const char* description() const = 0;

@@ -10,6 +10,7 @@
 #include "sph/continuity.hpp"
 #include "sph/pressure_gradient.hpp"
 #include "sph/scheme.hpp"
+#include "sph/vorticity_bonet_lok1999.hpp"
 
 namespace surfsph::sph {
 
@@ -96,13 +97,12 @@ class WcsphScheme final : public Scheme {
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
       if (P.kind[a] != Kind::fluid) continue;
-      double o = 0.0;
+      VorticityBonetLok1999 o;
       cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
         if (P.kind[b] != Kind::fluid) return;
-        const double F = kernel_.grad_factor(std::sqrt(r2));
-        o += P.m[b] / P.rho[b] * ((P.w[a] - P.w[b]) * rx * F - (P.u[a] - P.u[b]) * rz * F);
+        o.add(P.m[b] / P.rho[b], kernel_.grad_factor(std::sqrt(r2)), rx, rz, P.u[b] - P.u[a], P.w[b] - P.w[a]);
       });
-      omega[a] = o;
+      omega[a] = o.omega();
     }
   }
 

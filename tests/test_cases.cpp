@@ -5,6 +5,7 @@
 
 #include "analysis/series.hpp"
 #include "app/case_run.hpp"
+#include "grid/series_file.hpp"
 #include "testing.hpp"
 
 using namespace surfsph;
@@ -15,7 +16,8 @@ TEST(StillTank, StaysStillShortVersion) {
   cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml");
   c.t_end = 2.0;
   c.output.diagnostics_interval = 0.01;
-  app::CaseRun run(c, {"", 2, false});
+  const auto out = surfsph::testing::scratch_dir("still_tank_run");
+  app::CaseRun run(c, {out, 2, false});
   const app::RunResult r = run.run();
   const double d = c.geometry.fluid.front().z1, g = c.solver.g;
   const double p_ref = c.solver.rho0 * g * d, u_ref = std::sqrt(g * d);
@@ -33,6 +35,31 @@ TEST(StillTank, StaysStillShortVersion) {
   for (std::size_t i = 0; i < n; ++i) (i < n / 2 ? k1 : k2) += r.diagnostics[i].d.kinetic;
   EXPECT_LE(k2 / (n - n / 2), k1 / (n / 2));
   EXPECT_EQ(r.lost, 0u);
+
+  // the gauges (SPEC §3), read back from gauges.h5: every sample's eta, by both
+  // definitions, within dx/2 of the still level; projected pressure at depth (nodes whose
+  // kernel support reaches neither bed nor surface) within 2 % of rho0 g (d - z)
+  const grid::SeriesReader gauges(out / "gauges.h5");
+  const std::size_t samples = gauges.read("t").values.size();
+  EXPECT_GE(samples, 200u);  // 100 Hz over 2 s
+  const double dx = c.solver.dx, reach = 2 * c.solver.h;
+  for (const std::string& name : gauges.members("gauges")) {
+    const std::string gg = "gauges/" + name;
+    double eta_err = 0, p_err = 0;
+    for (const char* eta : {"/eta_top", "/eta_kernel"})
+      for (double v : gauges.read(gg + eta).values) eta_err = std::max(eta_err, std::abs(v - d));
+    const std::vector<double> z = gauges.read(gg + "/z").values;
+    const grid::SeriesData p = gauges.read(gg + "/p");
+    const std::size_t K = z.size();
+    ASSERT_EQ(p.values.size(), samples * K);
+    for (std::size_t row = 0; row < samples; ++row)
+      for (std::size_t k = 0; k < K; ++k)
+        if (z[k] >= reach && z[k] <= d - reach)
+          p_err = std::max(p_err, std::abs(p.values[row * K + k] / (c.solver.rho0 * g * (d - z[k])) - 1));
+    std::printf("  gauge %s: max |eta - d| %.2e m, max pressure error at depth %.2f %%\n", name.c_str(), eta_err, 100 * p_err);
+    EXPECT_LT(eta_err, 0.5 * dx) << name;
+    EXPECT_LT(p_err, 0.02) << name;
+  }
 }
 
 TEST(DamBreak, LobovskyFrontAtTenMillimetres) {

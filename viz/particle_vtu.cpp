@@ -15,6 +15,8 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include "viz/vtk_xml.hpp"
+
 namespace surfsph::viz {
 
 void write_particles_vtu(const std::filesystem::path& file, const sph::Particles& P, const sph::TaitEos& eos,
@@ -81,21 +83,8 @@ void write_particles_vtu(const std::filesystem::path& file, const sph::Particles
     for (vtkIdType i = 0; i < n; ++i) t->SetValue(i, P.id[keep[i]]);
     ug->GetPointData()->AddArray(t);
   }
-  vtkNew<vtkDoubleArray> tv;
-  tv->SetName("TimeValue");
-  tv->InsertNextValue(time);
-  ug->GetFieldData()->AddArray(tv);
-  ug->GetFieldData()->AddArray(units);
-
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetFileName(tmp.c_str());
-  w->SetInputData(ug);
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + file.string());
-  std::filesystem::rename(tmp, file);
+  add_time_and_units(ug, time, units);
+  write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(file, ug);
 }
 
 }  // namespace surfsph::viz

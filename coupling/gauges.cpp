@@ -1,0 +1,66 @@
+#include "coupling/gauges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace surfsph::coupling {
+
+GaugeColumn make_column(const GaugeSpec& g, double z_bed, double z_top, double dz) {
+  GaugeColumn c{g.name, g.x, z_bed, {}};
+  c.nodes = grid::GridSpec::covering(g.x, g.x, z_bed, std::max(z_top, z_bed + dz), dz);
+  return c;
+}
+
+double kernel_sum_level(const grid::NodeFields& column, double level) {
+  const grid::GridSpec& g = column.spec;
+  for (int k = g.nz - 1; k >= 0; --k) {
+    const double s = column.kernel_sum[k];
+    if (!is_wet(column.state[k]) || s < level) continue;
+    if (k == g.nz - 1) return g.z(k);  // the column is full to its top
+    const double s_up = column.kernel_sum[k + 1];
+    return g.z(k) + g.spacing * (s - level) / (s - s_up);
+  }
+  return std::nan("");
+}
+
+double depth_averaged(const grid::NodeFields& column, const std::string& field, double z_top) {
+  const grid::GridSpec& g = column.spec;
+  const Eigen::ArrayXd& f = column.at(field).values;
+  if (!std::isfinite(z_top) || z_top <= g.z0) return std::nan("");
+  double integral = 0, z_prev = g.z0, f_prev = std::nan("");
+  for (int k = 0; k < g.nz && g.z(k) <= z_top; ++k) {
+    if (!is_wet(column.state[k])) continue;
+    const double zk = g.z(k), fk = f[k];
+    // the first wet node's value stands for the layer below it
+    integral += std::isfinite(f_prev) ? 0.5 * (f_prev + fk) * (zk - z_prev) : fk * (zk - z_prev);
+    z_prev = zk;
+    f_prev = fk;
+  }
+  if (!std::isfinite(f_prev)) return std::nan("");
+  integral += f_prev * (z_top - z_prev);
+  return integral / (z_top - g.z0);
+}
+
+std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx) {
+  std::vector<double> top(gauges.size(), -std::numeric_limits<double>::infinity());
+  // gauges ordered by x, so each particle finds its gauges by binary search
+  std::vector<std::size_t> order(gauges.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gauges[a].x < gauges[b].x; });
+  std::vector<double> xs(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) xs[i] = gauges[order[i]].x;
+  const double band = dx, half = 0.5 * dx;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::fluid) continue;
+    auto it = std::lower_bound(xs.begin(), xs.end(), P.x[a] - band);
+    for (; it != xs.end() && *it <= P.x[a] + band; ++it) {
+      const std::size_t g = order[it - xs.begin()];
+      if (std::abs(P.x[a] - gauges[g].x) <= band) top[g] = std::max(top[g], P.z[a]);
+    }
+  }
+  for (double& t : top) t = std::isfinite(t) ? t + half : std::nan("");
+  return top;
+}
+
+}  // namespace surfsph::coupling

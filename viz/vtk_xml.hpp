@@ -1,0 +1,40 @@
+#pragma once
+// What every VTK XML file of surfsph shares: TimeValue and units in the field data, and
+// binary appended zlib data written under a temporary name and renamed.
+#include <filesystem>
+#include <stdexcept>
+
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkStringArray.h>
+
+namespace surfsph::viz {
+
+inline void add_time_and_units(vtkDataObject* d, double time, vtkStringArray* units) {
+  vtkNew<vtkDoubleArray> tv;
+  tv->SetName("TimeValue");
+  tv->InsertNextValue(time);
+  d->GetFieldData()->AddArray(tv);
+  d->GetFieldData()->AddArray(units);
+}
+
+template <class Writer>
+void write_vtk_xml_atomically(const std::filesystem::path& file, vtkDataObject* d) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  vtkNew<Writer> w;
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(d);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + file.string() + " (disk full or folder not writable?)");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace surfsph::viz
