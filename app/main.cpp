@@ -1,6 +1,7 @@
 // surfsph: the command-line program.
 //   surfsph run CASE.toml [--out DIR] [--threads N]
 //   surfsph check CASE.toml
+//   surfsph export gauges RUN --csv [--out DIR]
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
 #include <csignal>
 #include <cstdio>
@@ -11,6 +12,7 @@
 
 #include "app/case_run.hpp"
 #include "app/command_line.hpp"
+#include "app/export_gauges.hpp"
 #include "cases/case_config.hpp"
 
 using namespace surfsph;
@@ -36,6 +38,16 @@ int cmd_check(const std::string& file) {
               e.force_evaluations);
   const double rate = 4.5e6;  // force evaluations per second on 2 cores, as bench/ measures (README)
   std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
+  const coupling::CouplingConfig& cc = c.coupling;
+  if (cc.grid.enabled) {
+    const grid::GridSpec g = grid::GridSpec::covering(cc.grid.x_min, cc.grid.x_max, cc.grid.z_min, cc.grid.z_max, cc.grid.spacing);
+    std::string fields;
+    for (const auto& f : cc.grid.fields) fields += (fields.empty() ? "" : ", ") + f;
+    std::printf("  grid           %d x %d = %zu nodes at %.4g m (%s); grid.h5 every %.4g s, .vti every %.4g s (0: none)\n", g.nx, g.nz,
+                g.nodes(), g.spacing, fields.c_str(), cc.grid.interval, cc.grid.vti_interval);
+  }
+  if (!cc.gauges.gauges.empty())
+    std::printf("  gauges         %zu, every %.4g s, columns up to z = %.4g m\n", cc.gauges.gauges.size(), cc.gauges.interval, cc.gauges.z_top);
   return 0;
 }
 
@@ -52,7 +64,10 @@ int cmd_run(const std::string& file, std::string out, int threads) {
   std::printf("%s: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",
               r.status.c_str(), static_cast<long long>(r.steps), r.wall_s, r.force_evaluations_per_s(), r.threads, r.mass_drift,
               r.energy_drift, r.lost);
-  std::printf("outputs in %s (summary.json, particles.pvd)\n", std::filesystem::absolute(out).c_str());
+  std::string listing;
+  for (const char* f : {"summary.json", "particles.pvd", "grid.pvd", "gauges.h5", "grid.h5", "diagnostics.csv", "front.csv"})
+    if (std::filesystem::exists(std::filesystem::path(out) / f)) listing += (listing.empty() ? "" : ", ") + std::string(f);
+  std::printf("outputs in %s (%s)\n", std::filesystem::absolute(out).c_str(), listing.c_str());
   if (r.status == "interrupted") {
     std::fprintf(stderr, "[surfsph] interrupted at t = %.6g s: outputs so far are kept\n", run.simulation().time());
     return 130;
@@ -61,6 +76,16 @@ int cmd_run(const std::string& file, std::string out, int threads) {
     std::fprintf(stderr, "error: %s\n", r.status.c_str());
     return 1;
   }
+  return 0;
+}
+
+int cmd_export_gauges(const std::string& run_dir, bool csv, const std::string& out) {
+  if (!csv) throw cases::CaseError("export gauges: choose a format (--csv)");
+  if (!std::filesystem::exists(std::filesystem::path(run_dir) / "gauges.h5"))
+    throw cases::CaseError(run_dir + ": no gauges.h5 (is it a run folder, and does its case have [gauges] points?)");
+  const auto files = app::export_gauges_csv(run_dir, out);
+  for (const auto& f : files) std::printf("%s\n", f.c_str());
+  std::fprintf(stderr, "[surfsph] %zu gauge files written\n", files.size());
   return 0;
 }
 
@@ -77,8 +102,17 @@ int main(int argc, char** argv) {
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   CLI::App* check = cli.add_subcommand("check", "Validate a case file and print its size and expected cost");
   check->add_option("case", check_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  CLI::App* exp = cli.add_subcommand("export", "Export a run's outputs to other formats");
+  exp->require_subcommand(1);
+  CLI::App* exp_gauges = exp->add_subcommand("gauges", "The gauge series (gauges.h5) as CSV, one file per gauge");
+  std::string export_run, export_out;
+  bool export_csv = false;
+  exp_gauges->add_option("run", export_run, "Run folder (holding gauges.h5)")->required()->check(CLI::ExistingDirectory);
+  exp_gauges->add_flag("--csv", export_csv, "Write CSV");
+  exp_gauges->add_option("--out,-o", export_out, "Folder for the CSV files (default: RUN/gauges_csv)");
   return app::run_command_line(cli, argc, argv, [&] {
     if (*check) return cmd_check(check_file);
+    if (*exp_gauges) return cmd_export_gauges(export_run, export_csv, export_out);
     return cmd_run(run_file, out, threads);
   });
 }

@@ -68,4 +68,13 @@ struct StillTankOptions {
 };
 int still_tank(const StillTankOptions& o);
 
+struct CouplingOptions {
+  std::string case_file = "cases/dambreak_lobovsky.toml";
+  double dx = 0.01, t_end = 0.3;
+  double interval = 0.01;  // 100 Hz
+  std::vector<std::string> fields{"u", "w", "p", "vorticity"};
+  int threads = 2;
+};
+int coupling(const CouplingOptions& o);
+
 }  // namespace surfsph::bench

@@ -2,6 +2,7 @@
 //   surfsph-bench dambreak   [--case FILE] [--dx LIST] [--threads LIST] [--t-end T] [--max-evals N] [--quick]
 //   surfsph-bench terms      [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench still-tank [--case FILE] [--dx DX] [--t-end T] [--threads N]
+//   surfsph-bench coupling   [--case FILE] [--dx DX] [--t-end T] [--interval S] [--fields LIST] [--threads N]
 // Exit codes: 0 done (verdicts are printed, not returned), 2 bad input, 1 failure in a run.
 #include <cstdio>
 #include <exception>
@@ -45,6 +46,16 @@ void add_still_tank(CLI::App& cli, bench::StillTankOptions& o) {
   sc->add_option("--threads", o.threads, "OpenMP threads (default: OpenMP's)")->check(CLI::PositiveNumber);
 }
 
+void add_coupling(CLI::App& cli, bench::CouplingOptions& o) {
+  CLI::App* sc = cli.add_subcommand("coupling", "Cost of projecting the whole tank onto a grid at spacing dx (and gauges) at 100 Hz");
+  sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacing = grid spacing, m")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--t-end", o.t_end, "Simulated time, s")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--interval", o.interval, "Sampling interval, s")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--fields", o.fields, "Grid fields (comma-separated)")->delimiter(',')->capture_default_str();
+  sc->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber)->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,9 +67,12 @@ int main(int argc, char** argv) {
   add_dambreak(cli, dambreak);
   add_terms(cli, terms);
   add_still_tank(cli, still);
+  bench::CouplingOptions coupling;
+  add_coupling(cli, coupling);
   return app::run_command_line(cli, argc, argv, [&] {
     if (*cli.get_subcommand("dambreak")) return bench::dambreak(dambreak);
     if (*cli.get_subcommand("terms")) return bench::terms(terms);
+    if (*cli.get_subcommand("coupling")) return bench::coupling(coupling);
     return bench::still_tank(still);
   });
 }

@@ -180,3 +180,83 @@ TEST(Cli, RunWritesSummaryAndReadableVtk) {
   }
   EXPECT_EQ(members, 3);  // t = 0, 0.01, 0.02
 }
+
+namespace {
+const std::string coupled = replace(good, "output_interval = 0.01", "output_interval = 0.01\n") + R"(
+[grid]
+fields = ["u", "w", "p", "vorticity"]
+interval = 0.005
+vti_interval = 0.01
+[gauges]
+interval = 0.002
+points = [{name = "in_water", x = 0.05}, {name = "dry", x = 0.3}]
+)";
+}  // namespace
+
+// A run with a grid and gauges: gauges.h5 and grid.h5 read with h5py, grid.pvd's members
+// with VTK's reader, and `export gauges --csv` giving the same numbers.
+TEST(Cli, CoupledRunFilesAndExport) {
+  const auto file = surfsph::testing::write_case("coupled", coupled);
+  const auto out = file.parent_path() / "out";
+  const Result r = run("run " + file.string() + " --out " + out.string() + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["gauges_file"].get<std::string>(), "gauges.h5");
+  EXPECT_EQ(j["coupling"]["gauge_samples"].get<int>(), 11);  // t = 0, 0.002, ..., 0.02
+  EXPECT_EQ(j["coupling"]["grid_samples"].get<int>(), 5);    // 0, 0.005, ..., 0.02
+  const Result e = run("export gauges " + out.string() + " --csv");
+  ASSERT_EQ(e.code, 0) << e.output;
+  const std::string py =
+      "import sys, csv, h5py, numpy as np, xml.etree.ElementTree as ET, vtk\n"
+      "d = sys.argv[1]\n"
+      "f = h5py.File(d + '/gauges.h5', 'r', swmr=True)\n"
+      "t = f['t'][:]; assert t.shape == (11,) and f['t'].attrs['units'] == 's'\n"
+      "g = f['gauges/in_water']; z = g['z'][:]\n"
+      "assert abs(g.attrs['x_m'] - 0.05) < 1e-12 and g['u'].shape == (11, len(z))\n"
+      "assert np.all(abs(g['eta_top'][:] - 0.1) < 0.006) and np.all(abs(g['eta_kernel'][:] - 0.1) < 0.005), g['eta_kernel'][:]\n"
+      "assert np.all(np.isnan(f['gauges/dry/eta_top'][:])) and np.all(f['gauges/dry/state'][:] == 0)\n"
+      "rows = list(csv.reader(open(d + '/gauges_csv/in_water.csv')))\n"
+      "assert rows[0][:4] == ['t_s', 'eta_top_m', 'eta_kernel_m', 'U_m_per_s'] and len(rows) == 12, rows[0][:5]\n"
+      "assert all(abs(float(rows[i + 1][2]) - g['eta_kernel'][i]) < 1e-8 for i in range(11))\n"
+      "p = g['p'][:]; col = rows[0].index('p_Pa@z=%.4f' % z[2])\n"
+      "assert abs(float(rows[-1][col]) - p[-1, 2]) < 1e-6 * abs(p[-1, 2])\n"
+      "h = h5py.File(d + '/grid.h5', 'r', swmr=True)\n"
+      "nx, nz = [int(v) for v in h['grid'].attrs['nodes_x_z']]\n"
+      "assert h['grid/vorticity'].shape == (5, nz, nx) and h['grid/vorticity'].dtype == np.float32\n"
+      "n = 0\n"
+      "for s in ET.parse(d + '/grid.pvd').getroot().iter('DataSet'):\n"
+      "    r = vtk.vtkXMLImageDataReader(); r.SetFileName(d + '/' + s.get('file')); r.Update(); o = r.GetOutput()\n"
+      "    assert o.GetDimensions() == (nx, nz, 1), o.GetDimensions()\n"
+      "    assert abs(o.GetFieldData().GetArray('TimeValue').GetValue(0) - float(s.get('timestep'))) < 1e-12\n"
+      "    n += 1\n"
+      "assert n == 3, n\n";
+  std::ofstream(out / "check.py") << py;
+  EXPECT_EQ(std::system(("/usr/bin/python3 " + (out / "check.py").string() + " " + out.string()).c_str()), 0);
+  // bad export requests are input errors
+  EXPECT_EQ(run("export gauges " + out.string()).code, 2);                              // no format
+  EXPECT_EQ(run("export gauges " + file.parent_path().string() + " --csv").code, 2);  // no gauges.h5
+}
+
+// SIGKILL mid-run: gauges.h5 opens and holds every sample up to its last flush (at most a
+// second of wall time behind), and the export still works.
+TEST(Cli, KilledRunLeavesReadableGaugeFile) {
+  const auto file = surfsph::testing::write_case("coupled_killed", replace(coupled, "t_end = 0.02", "t_end = 50.0"));
+  const auto out = file.parent_path() / "out";
+  const Result r = run("run " + file.string() + " --out " + out.string() + " --threads 1", "timeout -s KILL 3 ");
+  EXPECT_EQ(r.code, 137) << r.output;  // timeout: 128 + SIGKILL
+  const Result e = run("export gauges " + out.string() + " --csv");
+  ASSERT_EQ(e.code, 0) << e.output;
+  std::ifstream in(out / "gauges_csv" / "in_water.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  int rows = 0;
+  while (std::getline(in, line)) {
+    // sampled at the first step at or past each multiple of 0.002 s: no gap, no duplicate
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GE(t, 0.002 * rows - 1e-12);
+    EXPECT_LT(t, 0.002 * rows + 0.001);
+    ++rows;
+  }
+  EXPECT_GT(rows, 50) << "samples kept before the kill";
+}
