@@ -18,7 +18,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(toml11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor IOXML IOImage FiltersCore FiltersGeneral
+             RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
+             RenderingContextOpenGL2 ChartsCore FiltersGeometry)
+find_package(X11 REQUIRED)  # viz checks for a display before rendering
 # serial HDF5 (pkg-config's hdf5 is the MPI build); FFTW has no CMake config
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #ifdef _OPENMP
 #include <omp.h>
@@ -54,6 +55,12 @@ void CaseRun::set_up() {
   sim_ = std::make_unique<sph::Simulation>(cfg_.solver, std::move(scene.particles), scene.box);
   if (!opt_.out_dir.empty()) {
     std::filesystem::create_directories(opt_.out_dir);
+    // the case as run (the file with any --set overrides), beside its outputs
+    if (!cfg_.effective_toml.empty()) {
+      std::string head = "# " + cfg_.file.string() + " as run by surfsph";
+      for (const std::string& o : cfg_.overrides) head += ", --set " + o;
+      viz::write_atomically(opt_.out_dir / "case.toml", head + "\n" + cfg_.effective_toml);
+    }
     if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
     diag_log_ = CsvLog(opt_.out_dir / "diagnostics.csv",
                        "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,"
@@ -96,7 +103,7 @@ void CaseRun::write_output() {
     std::snprintf(name, sizeof name, "particles_%05d.vtu", output_index_);
     std::filesystem::create_directories(opt_.out_dir / "particles");
     viz::write_particles_vtu(opt_.out_dir / "particles" / name, sim_->particles(), sim_->eos(), sim_->time(),
-                             {cfg_.output.particle_fields, vort ? &vorticity_ : nullptr});
+                             {cfg_.output.particle_fields, vort ? &vorticity_ : nullptr, cfg_.solver.dx});
     pvd_->add(sim_->time(), std::string("particles/") + name);
   }
   ++output_index_;

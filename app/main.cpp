@@ -2,7 +2,11 @@
 //   surfsph run CASE.toml [--out DIR] [--threads N]
 //   surfsph check CASE.toml
 //   surfsph export gauges RUN --csv [--out DIR]
+//   surfsph render RUN [--what particles|grid] [--field F] [--t T | --from T0 --to T1 | --all] ...
+//   surfsph plot gauges RUN [--gauges LIST] [--quantity eta|U]
+//   surfsph plot table FILE.csv --x COL --y LIST [--log-x] [--log-y] [--slopes LIST] [--vertical]
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +17,8 @@
 #include "app/case_run.hpp"
 #include "app/command_line.hpp"
 #include "app/export_gauges.hpp"
+#include "app/plot_command.hpp"
+#include "app/render_command.hpp"
 #include "cases/case_config.hpp"
 
 using namespace surfsph;
@@ -23,8 +29,8 @@ namespace {
 volatile std::sig_atomic_t stop_requested = 0;
 extern "C" void on_signal(int) { stop_requested = 1; }
 
-int cmd_check(const std::string& file) {
-  const cases::CaseConfig c = cases::load_case(file);
+int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
+  const cases::CaseConfig c = cases::load_case(file, sets);
   const app::CaseEstimate e = app::estimate(c);
   std::printf("case %s (%s): valid\n", c.name.c_str(), file.c_str());
   if (!c.description.empty()) std::printf("  %s\n", c.description.c_str());
@@ -51,8 +57,8 @@ int cmd_check(const std::string& file) {
   return 0;
 }
 
-int cmd_run(const std::string& file, std::string out, int threads) {
-  cases::CaseConfig c = cases::load_case(file);  // throws before anything is written
+int cmd_run(const std::string& file, std::string out, int threads, const std::vector<std::string>& sets) {
+  cases::CaseConfig c = cases::load_case(file, sets);  // throws before anything is written
   if (out.empty()) out = (std::filesystem::path("runs") / c.name).string();
   if (threads < 0) throw cases::CaseError("--threads: must be >= 0");
   app::RunOptions opt{out, threads, true, &stop_requested};
@@ -100,8 +106,11 @@ int main(int argc, char** argv) {
   run->add_option("case", run_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out,-o", out, "Output folder (default: runs/<case name>)");
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  std::vector<std::string> sets;
+  run->add_option("--set", sets, "Override a case key: table.key=value (TOML value; repeatable), e.g. --set time.t_end=1.2");
   CLI::App* check = cli.add_subcommand("check", "Validate a case file and print its size and expected cost");
   check->add_option("case", check_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", sets, "Override a case key: table.key=value (repeatable)");
   CLI::App* exp = cli.add_subcommand("export", "Export a run's outputs to other formats");
   exp->require_subcommand(1);
   CLI::App* exp_gauges = exp->add_subcommand("gauges", "The gauge series (gauges.h5) as CSV, one file per gauge");
@@ -110,9 +119,77 @@ int main(int argc, char** argv) {
   exp_gauges->add_option("run", export_run, "Run folder (holding gauges.h5)")->required()->check(CLI::ExistingDirectory);
   exp_gauges->add_flag("--csv", export_csv, "Write CSV");
   exp_gauges->add_option("--out,-o", export_out, "Folder for the CSV files (default: RUN/gauges_csv)");
+  app::RenderRequest render;
+  std::vector<double> range, view;
+  std::vector<int> size;
+  double t_one = NAN, t_from = NAN, t_to = NAN;
+  std::string render_run, render_pvd, render_out;
+  CLI::App* rnd = cli.add_subcommand("render", "PNG images of a run's particle or grid snapshots (needs a display: xvfb-run -a)");
+  rnd->add_option("run", render_run, "Run folder")->required()->check(CLI::ExistingDirectory);
+  rnd->add_option("--what", render.what, "particles or grid")->check(CLI::IsMember({"particles", "grid"}))->capture_default_str();
+  rnd->add_option("--field", render.field, "Field to colour by (default: speed for particles, vorticity for the grid)");
+  rnd->add_option("--t", t_one, "Snapshot nearest this time, s (default: the latest)");
+  rnd->add_option("--from", t_from, "First time of a range, s");
+  rnd->add_option("--to", t_to, "Last time of a range, s");
+  rnd->add_flag("--all", render.all, "Every snapshot, as numbered PNGs");
+  rnd->add_option("--range", range, "Colour range MIN,MAX (default: from the data)")->delimiter(',')->expected(2);
+  rnd->add_option("--view", view, "World box x0,x1,z0,z1 in m (default: everything)")->delimiter(',')->expected(4);
+  rnd->add_option("--size", size, "Image size W,H in pixels")->delimiter(',')->expected(2)->check(CLI::Range(300, 8000));
+  rnd->add_option("--contours", render.contours, "Contour lines on grid fields (0: none)")->check(CLI::Range(0, 100))->capture_default_str();
+  rnd->add_option("--pvd", render_pvd, "A .pvd collection to render instead of RUN/<what>.pvd (e.g. phase-averaged fields)");
+  rnd->add_option("--out,-o", render_out, "Folder for the PNGs (default: RUN/images)");
+  CLI::App* plt = cli.add_subcommand("plot", "PNG line plots of gauge series or CSV tables (needs a display: xvfb-run -a)");
+  plt->require_subcommand(1);
+  app::GaugePlotRequest gp;
+  std::string gp_run, gp_out, tp_csv, tp_out;
+  std::vector<int> gp_size, tp_size;
+  CLI::App* plt_g = plt->add_subcommand("gauges", "eta(t) or U(t) at the gauges of a run (gauges.h5)");
+  plt_g->add_option("run", gp_run, "Run folder")->required()->check(CLI::ExistingDirectory);
+  plt_g->add_option("--gauges", gp.gauges, "Gauges to draw (comma-separated; default: all)")->delimiter(',');
+  plt_g->add_option("--quantity", gp.quantity, "eta or U")->check(CLI::IsMember({"eta", "U"}))->capture_default_str();
+  plt_g->add_option("--out,-o", gp_out, "PNG file (default: RUN/images/gauges_<quantity>.png)");
+  plt_g->add_option("--size", gp_size, "W,H in pixels")->delimiter(',')->expected(2)->check(CLI::Range(300, 8000));
+  app::TablePlotRequest tp;
+  CLI::App* plt_t = plt->add_subcommand("table", "Columns of a CSV table against one of them");
+  plt_t->add_option("csv", tp_csv, "CSV file with a header row")->required()->check(CLI::ExistingFile);
+  plt_t->add_option("--x", tp.x, "Column for the x axis")->required();
+  plt_t->add_option("--y", tp.y, "Columns to draw (comma-separated)")->required()->delimiter(',');
+  plt_t->add_flag("--log-x", tp.log_x, "Logarithmic x axis");
+  plt_t->add_flag("--log-y", tp.log_y, "Logarithmic y axis");
+  plt_t->add_option("--slopes", tp.slopes, "Reference power laws through the first curve, e.g. -1.6667,-3")->delimiter(',');
+  plt_t->add_flag("--vertical", tp.swap_axes, "Draw the x column vertically (profiles: u against z)");
+  plt_t->add_option("--title", tp.title, "Title (default: the file name)");
+  plt_t->add_option("--out,-o", tp_out, "PNG file (default: the CSV's name with .png)");
+  plt_t->add_option("--size", tp_size, "W,H in pixels")->delimiter(',')->expected(2)->check(CLI::Range(300, 8000));
   return app::run_command_line(cli, argc, argv, [&] {
-    if (*check) return cmd_check(check_file);
+    if (*plt_g) {
+      gp.run = gp_run;
+      gp.out = gp_out;
+      if (gp_size.size() == 2) gp.size = {gp_size[0], gp_size[1]};
+      std::printf("%s\n", app::plot_gauges(gp).c_str());
+      return 0;
+    }
+    if (*plt_t) {
+      tp.csv = tp_csv;
+      tp.out = tp_out;
+      if (tp_size.size() == 2) tp.size = {tp_size[0], tp_size[1]};
+      std::printf("%s\n", app::plot_table(tp).c_str());
+      return 0;
+    }
+    if (*rnd) {
+      render.run = render_run;
+      render.pvd = render_pvd;
+      render.out = render_out;
+      if (!std::isnan(t_one)) render.t = t_one;
+      if (!std::isnan(t_from)) render.from = t_from;
+      if (!std::isnan(t_to)) render.to = t_to;
+      if (range.size() == 2) render.range = std::array<double, 2>{range[0], range[1]};
+      if (view.size() == 4) render.view = std::array<double, 4>{view[0], view[1], view[2], view[3]};
+      if (size.size() == 2) render.size = {size[0], size[1]};
+      return app::render_run(render).empty() ? 1 : 0;
+    }
+    if (*check) return cmd_check(check_file, sets);
     if (*exp_gauges) return cmd_export_gauges(export_run, export_csv, export_out);
-    return cmd_run(run_file, out, threads);
+    return cmd_run(run_file, out, threads, sets);
   });
 }

@@ -27,8 +27,9 @@ class Section {
     std::string where = file_ + ": ";
     const std::string full = key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
     if (const toml::value* e = find(key)) {
-      const auto line = e->location().line();
-      if (line > 0) where += "line " + std::to_string(line) + ": ";
+      const auto loc = e->location();
+      if (loc.file_name().rfind("--set", 0) == 0) where += "(" + loc.file_name() + ") ";  // from the command line
+      else if (loc.line() > 0) where += "line " + std::to_string(loc.line()) + ": ";
     }
     throw CaseError(where + "key '" + full + "': " + reason);
   }
@@ -267,7 +268,40 @@ void read_coupling(Section& top, CaseConfig& c) {
 
 }  // namespace
 
-CaseConfig load_case(const std::filesystem::path& file) {
+namespace {
+// Applies "table.key=value" (value in TOML syntax) to the parsed file, creating tables.
+void apply_override(toml::value& root, const std::string& fname, const std::string& o) {
+  const auto eq = o.find('=');
+  const std::string path = eq == std::string::npos ? "" : o.substr(0, eq);
+  if (path.empty() || path.find_first_of(" []\"") != std::string::npos)
+    throw CaseError(fname + ": --set '" + o + "': must be table.key=value (e.g. time.t_end=1.2)");
+  toml::value v;
+  try {
+    std::istringstream snippet("v = " + o.substr(eq + 1));
+    v = toml::parse(snippet, "--set " + path).as_table().at("v");
+  } catch (const std::exception&) {
+    throw CaseError(fname + ": --set '" + o + "': the value is not TOML (strings need quotes: case.name=\"x\")");
+  }
+  toml::value* at = &root;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (key.empty()) throw CaseError(fname + ": --set '" + o + "': empty key");
+    if (!at->is_table()) throw CaseError(fname + ": --set '" + o + "': '" + path.substr(0, start - 1) + "' is not a table");
+    if (dot == std::string::npos) {
+      at->as_table()[key] = v;
+      return;
+    }
+    auto& t = at->as_table();
+    if (!t.count(key)) t[key] = toml::table{};
+    at = &t[key];
+    start = dot + 1;
+  }
+}
+}  // namespace
+
+CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const std::string fname = file.string();
   if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");
   toml::value root;
@@ -276,8 +310,15 @@ CaseConfig load_case(const std::filesystem::path& file) {
   } catch (const std::exception& e) {
     throw CaseError(fname + ": not a valid TOML file:\n" + e.what());
   }
+  for (const std::string& o : overrides) apply_override(root, fname, o);
   CaseConfig c;
   c.file = file;
+  c.overrides = overrides;
+  {
+    std::ostringstream text;
+    text << root;
+    c.effective_toml = text.str();
+  }
   Section top(&root, "", fname);
 
   {

@@ -54,9 +54,13 @@ struct CaseConfig {
   double settle = 0, settle_damping_time = 0.01;
   OutputConfig output;
   coupling::CouplingConfig coupling;  // grid and gauges
+  std::vector<std::string> overrides;  // --set keys applied over the file
+  std::string effective_toml;          // the file with the overrides, as TOML
 };
 
-CaseConfig load_case(const std::filesystem::path& file);
+// `overrides` ("table.key=value", value in TOML syntax, as `surfsph run --set` takes them)
+// replace or add keys before anything is checked, so they are validated like the file's.
+CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 // The fields a particle output may hold.
 const std::vector<std::string>& known_particle_fields();

@@ -15,3 +15,10 @@ foreach(t kernels cell_list eos conservation cases cli series_file grid projecto
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 add_dependencies(test_cli surfsph)
+
+# tests that render PNGs: their main() re-runs itself under xvfb-run where there is no display
+foreach(t plot render)
+  add_executable(test_${t} test_${t}.cpp render_main.cpp)
+  target_link_libraries(test_${t} PRIVATE surfsph_testing GTest::gtest)
+  gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()

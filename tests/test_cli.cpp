@@ -260,3 +260,16 @@ TEST(Cli, KilledRunLeavesReadableGaugeFile) {
   }
   EXPECT_GT(rows, 50) << "samples kept before the kill";
 }
+
+// --set overrides a case key before validation; a bad override is an input error naming it.
+TEST(Cli, SetOverridesCaseKeys) {
+  const auto file = surfsph::testing::write_case("set_keys", good);
+  const Result r = run("check " + file.string() + " --set sph.dx=0.005 --set time.t_end=0.5");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("400 fluid"), std::string::npos) << r.output;  // a 0.1 m square at dx = 0.005
+  const Result bad = run("check " + file.string() + " --set sph.dxx=0.005");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("sph.dxx"), std::string::npos) << bad.output;
+  EXPECT_EQ(run("check " + file.string() + " --set time.t_end=soon").code, 2);
+  EXPECT_EQ(run("check " + file.string() + " --set =1").code, 2);
+}

@@ -84,6 +84,12 @@ void write_particles_vtu(const std::filesystem::path& file, const sph::Particles
     ug->GetPointData()->AddArray(t);
   }
   add_time_and_units(ug, time, units);
+  if (fields.particle_spacing > 0) {
+    vtkNew<vtkDoubleArray> dx;
+    dx->SetName("particle_spacing");
+    dx->InsertNextValue(fields.particle_spacing);
+    ug->GetFieldData()->AddArray(dx);
+  }
   write_vtk_xml_atomically<vtkXMLUnstructuredGridWriter>(file, ug);
 }
 

@@ -15,6 +15,7 @@ namespace surfsph::viz {
 struct ParticleFieldsOut {
   std::vector<std::string> names;          // from cases::known_particle_fields()
   const std::vector<double>* vorticity = nullptr;  // required if "vorticity" is asked for
+  double particle_spacing = 0;  // dx, stored as field data for renderers (0: not stored)
 };
 
 void write_particles_vtu(const std::filesystem::path& file, const sph::Particles& P, const sph::TaitEos& eos,
