@@ -193,8 +193,10 @@ points = [{name = "in_water", x = 0.05}, {name = "dry", x = 0.3}]
 )";
 }  // namespace
 
-// A run with a grid and gauges: gauges.h5 and grid.h5 read with h5py, grid.pvd's members
-// with VTK's reader, and `export gauges --csv` giving the same numbers.
+// Every kind of file a run writes, read with readers surfsph did not write: gauges.h5 and
+// grid.h5 with h5py, the members of grid.pvd (.vti) and particles.pvd (.vtu) with VTK's
+// Python readers (names, units, time values), and `export gauges --csv` giving the same
+// numbers.
 TEST(Cli, CoupledRunFilesAndExport) {
   const auto file = surfsph::testing::write_case("coupled", coupled);
   const auto out = file.parent_path() / "out";
@@ -230,7 +232,21 @@ TEST(Cli, CoupledRunFilesAndExport) {
       "    assert o.GetDimensions() == (nx, nz, 1), o.GetDimensions()\n"
       "    assert abs(o.GetFieldData().GetArray('TimeValue').GetValue(0) - float(s.get('timestep'))) < 1e-12\n"
       "    n += 1\n"
-      "assert n == 3, n\n";
+      "assert n == 3, n\n"
+      "units = lambda o: [o.GetFieldData().GetAbstractArray('units').GetValue(i) for i in range(o.GetFieldData().GetAbstractArray('units').GetNumberOfValues())]\n"
+      "assert 'p=Pa' in units(o) and 'vorticity=1/s' in units(o) and 'u=m/s' in units(o), units(o)\n"
+      "assert h['grid/vorticity'].attrs['units'] == '1/s' and g['u'].attrs['units'] == 'm/s' and g['p'].attrs['units'] == 'Pa'\n"
+      "assert h['t'].shape == (5,) and abs(h['t'][-1] - 0.02) < 1e-3\n"
+      "m = 0\n"
+      "for s in ET.parse(d + '/particles.pvd').getroot().iter('DataSet'):\n"
+      "    r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(d + '/' + s.get('file')); r.Update(); o = r.GetOutput()\n"
+      "    assert abs(o.GetFieldData().GetArray('TimeValue').GetValue(0) - float(s.get('timestep'))) < 1e-12\n"
+      "    pd = o.GetPointData()\n"
+      "    assert [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())] == ['velocity', 'density', 'pressure', 'type']\n"
+      "    assert 'velocity=m/s' in units(o) and 'pressure=Pa' in units(o) and 'density=kg/m^3' in units(o), units(o)\n"
+      "    assert abs(o.GetFieldData().GetArray('particle_spacing').GetValue(0) - 0.01) < 1e-12\n"
+      "    m += 1\n"
+      "assert m == 3, m\n";
   std::ofstream(out / "check.py") << py;
   EXPECT_EQ(std::system(("/usr/bin/python3 " + (out / "check.py").string() + " " + out.string()).c_str()), 0);
   // bad export requests are input errors

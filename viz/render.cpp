@@ -135,24 +135,30 @@ void lay_out(ImageLayout& L, int width, int height) {
   L.bar_y1 = bottom - 30;
 }
 
+// Two renderers: `frame` fills the window (title, colour bar), `renderer` is the data box
+// alone, so whatever lies outside the view is clipped by its viewport.
 struct Scene {
   DisplayConnection display;  // before the window, so it outlives it (display.hpp)
   vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderer> frame, renderer;
   Scene(const ImageLayout& L, const std::string& what) : display(what) {
     set_up_offscreen(window, L.width, L.height, display);
+    window->SetNumberOfLayers(2);
+    frame->SetLayer(0);
+    renderer->SetLayer(1);
+    window->AddRenderer(frame);
     window->AddRenderer(renderer);
-    renderer->SetBackground(background[0] / 255.0, background[1] / 255.0, background[2] / 255.0);
-    // parallel projection: world (x, z) to pixels with the layout's scale
-    const double scale = (L.px1 - L.px0) / (L.x1 - L.x0);
+    frame->SetBackground(background[0] / 255.0, background[1] / 255.0, background[2] / 255.0);
+    // the data box: pixel columns px0..px1, rows py0..py1 (from the top)
+    const double W = L.width, H = L.height;
+    renderer->SetViewport(L.px0 / W, (H - L.py1) / H, L.px1 / W, (H - L.py0) / H);
+    const double cx = 0.5 * (L.x0 + L.x1), cz = 0.5 * (L.z0 + L.z1);
     vtkCamera* cam = renderer->GetActiveCamera();
     cam->ParallelProjectionOn();
-    const double cx = L.x0 + (0.5 * L.width - L.px0) / scale;
-    const double cz = L.z0 + (L.py1 - 0.5 * L.height) / scale;
     cam->SetFocalPoint(cx, cz, 0.0);
     cam->SetPosition(cx, cz, 10.0);
     cam->SetViewUp(0, 1, 0);
-    cam->SetParallelScale(0.5 * L.height / scale);
+    cam->SetParallelScale(0.5 * (L.z1 - L.z0));
     cam->SetClippingRange(1.0, 100.0);
   }
   void add_text(const std::string& s, int x, int y_from_top, int size, bool centred = false) {
@@ -163,7 +169,7 @@ struct Scene {
     t->GetTextProperty()->SetJustification(centred ? VTK_TEXT_CENTERED : VTK_TEXT_LEFT);
     t->GetTextProperty()->SetVerticalJustification(VTK_TEXT_CENTERED);
     t->SetDisplayPosition(x, window->GetSize()[1] - 1 - y_from_top);
-    renderer->AddActor2D(t);
+    frame->AddActor2D(t);
   }
   void write(const std::filesystem::path& png) { write_window_png(window, png); }
 };
@@ -237,7 +243,7 @@ void add_colour_bar(Scene& s, const ImageLayout& L) {
   m->SetColorModeToDirectScalars();
   vtkNew<vtkActor2D> a;
   a->SetMapper(m);
-  s.renderer->AddActor2D(a);
+  s.frame->AddActor2D(a);
   char buf[64];
   for (double f : {0.0, 0.5, 1.0}) {
     std::snprintf(buf, sizeof buf, "%.3g", L.range_min + f * (L.range_max - L.range_min));
@@ -308,13 +314,13 @@ ImageLayout render_particles(const std::filesystem::path& vtu, const std::filesy
   choose_range(L, v, fluid, opt);
   double b[6];
   ug->GetBounds(b);
-  if (opt.view) { L.x0 = (*opt.view)[0]; L.x1 = (*opt.view)[1]; L.z0 = (*opt.view)[2]; L.z1 = (*opt.view)[3]; }
-  else { L.x0 = b[0]; L.x1 = b[1]; L.z0 = b[2]; L.z1 = b[3]; }
-  if (!(L.x1 > L.x0 && L.z1 > L.z0)) throw std::invalid_argument("view must have x1 > x0 and z1 > z0");
-  lay_out(L, opt.width, opt.height);
   // one particle is drawn as a square of its spacing (stored by the writer; else estimated)
   vtkDataArray* sp = ug->GetFieldData()->GetArray("particle_spacing");
   const double dx = sp ? sp->GetTuple1(0) : std::sqrt((b[1] - b[0]) * (b[3] - b[2]) / double(n));
+  if (opt.view) { L.x0 = (*opt.view)[0]; L.x1 = (*opt.view)[1]; L.z0 = (*opt.view)[2]; L.z1 = (*opt.view)[3]; }
+  else { L.x0 = b[0] - dx; L.x1 = b[1] + dx; L.z0 = b[2] - dx; L.z1 = b[3] + dx; }  // whole particles
+  if (!(L.x1 > L.x0 && L.z1 > L.z0)) throw std::invalid_argument("view must have x1 > x0 and z1 > z0");
+  lay_out(L, opt.width, opt.height);
   const double scale = (L.px1 - L.px0) / (L.x1 - L.x0);
   const double size = std::max(1.0, std::ceil(1.15 * dx * scale));  // a little overlap: no gaps where the flow stretches
   Scene s(L, "rendering " + png.filename().string());
