@@ -226,3 +226,47 @@ TEST(PlotCli, GaugesAndTable) {
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " plot table " + run + "/diagnostics.csv --x t_s --y nope > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " plot gauges " + run + " --gauges G9 > /dev/null 2>&1").c_str())), 2);
 }
+
+// A sequence from any .pvd of grid snapshots (the phase-averaged fields of a period are one)
+// as numbered PNGs; a spectrum on log axes with reference slopes; a vertical profile.
+TEST(RenderCli, PvdSequenceSpectrumAndProfile) {
+  const auto dir = surfsph::testing::scratch_dir("render_sequence");
+  const std::string bin = SURFSPH_BINARY;
+  viz::PvdCollection pvd(dir / "phases.pvd");
+  std::filesystem::create_directories(dir / "phases");
+  for (int b = 0; b < 4; ++b) {
+    const auto one = linear_grid(dir);
+    std::filesystem::rename(one, dir / "phases" / ("bin_" + std::to_string(b) + ".vti"));
+    pvd.add(0.25 * b, "phases/bin_" + std::to_string(b) + ".vti");
+  }
+  ASSERT_EQ(std::system((bin + " render " + dir.string() + " --what grid --field u --pvd " + (dir / "phases.pvd").string() +
+                         " --all --out " + (dir / "seq").string() + " > /dev/null").c_str()), 0);
+  for (int b = 0; b < 4; ++b) EXPECT_TRUE(std::filesystem::exists(dir / "seq" / ("grid_u_000" + std::to_string(b) + ".png"))) << b;
+  // a -5/3 spectrum and a profile u(z)
+  {
+    std::ofstream csv(dir / "spectrum.csv");
+    csv << "f_Hz,S_m2_per_s,z_m,u_m_per_s\n";
+    for (int i = 1; i <= 50; ++i) csv << 0.5 * i << "," << std::pow(0.5 * i, -5.0 / 3.0) << "," << 0.01 * i << "," << 0.02 * i - 0.3 << "\n";
+  }
+  ASSERT_EQ(std::system((bin + " plot table " + (dir / "spectrum.csv").string() + " --x f_Hz --y S_m2_per_s --log-x --log-y --slopes " +
+                         "-1.6667,-3 --out " + (dir / "s.png").string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " plot table " + (dir / "spectrum.csv").string() + " --x z_m --y u_m_per_s --vertical --out " +
+                         (dir / "p.png").string() + " > /dev/null").c_str()), 0);
+  const viz::Image s = viz::read_png(dir / "s.png"), p = viz::read_png(dir / "p.png");
+  int grey = 0;  // the dashed reference lines
+  for (std::size_t i = 0; i + 2 < s.rgb.size(); i += 3) grey += s.rgb[i] == 110 && s.rgb[i + 1] == 110 && s.rgb[i + 2] == 110;
+  EXPECT_GT(grey, 50);
+  // the profile u = 0.02 z/0.01 - 0.3 drawn with z up: its top end (z = 0.5, u = 0.7) lies right
+  // of its bottom end, so blue pixels in the upper rows sit further right than in the lower
+  double top_col = 0, bottom_col = 0;
+  int top_n = 0, bottom_n = 0;
+  for (int row = 0; row < p.height; ++row)
+    for (int col = 0; col < p.width; ++col) {
+      const unsigned char* px = p.pixel(col, row);
+      if (!(std::abs(px[0] - 0) < 30 && std::abs(px[1] - 114) < 30 && std::abs(px[2] - 178) < 30)) continue;
+      if (row < p.height / 2) { top_col += col; ++top_n; } else { bottom_col += col; ++bottom_n; }
+    }
+  ASSERT_GT(top_n, 20);
+  ASSERT_GT(bottom_n, 20);
+  EXPECT_GT(top_col / top_n, bottom_col / bottom_n + 100);
+}

@@ -135,6 +135,14 @@ void lay_out(ImageLayout& L, int width, int height) {
   L.bar_y1 = bottom - 30;
 }
 
+// The world box shown (the user's view, or `all`), laid out in the image.
+void set_view(ImageLayout& L, const ImageOptions& opt, const std::array<double, 4>& all) {
+  const std::array<double, 4> v = opt.view ? *opt.view : all;
+  L.x0 = v[0]; L.x1 = v[1]; L.z0 = v[2]; L.z1 = v[3];
+  if (!(L.x1 > L.x0 && L.z1 > L.z0)) throw std::invalid_argument("view must have x1 > x0 and z1 > z0");
+  lay_out(L, opt.width, opt.height);
+}
+
 // Two renderers: `frame` fills the window (title, colour bar), `renderer` is the data box
 // alone, so whatever lies outside the view is clipped by its viewport.
 struct Scene {
@@ -317,10 +325,7 @@ ImageLayout render_particles(const std::filesystem::path& vtu, const std::filesy
   // one particle is drawn as a square of its spacing (stored by the writer; else estimated)
   vtkDataArray* sp = ug->GetFieldData()->GetArray("particle_spacing");
   const double dx = sp ? sp->GetTuple1(0) : std::sqrt((b[1] - b[0]) * (b[3] - b[2]) / double(n));
-  if (opt.view) { L.x0 = (*opt.view)[0]; L.x1 = (*opt.view)[1]; L.z0 = (*opt.view)[2]; L.z1 = (*opt.view)[3]; }
-  else { L.x0 = b[0] - dx; L.x1 = b[1] + dx; L.z0 = b[2] - dx; L.z1 = b[3] + dx; }  // whole particles
-  if (!(L.x1 > L.x0 && L.z1 > L.z0)) throw std::invalid_argument("view must have x1 > x0 and z1 > z0");
-  lay_out(L, opt.width, opt.height);
+  set_view(L, opt, {b[0] - dx, b[1] + dx, b[2] - dx, b[3] + dx});  // whole particles
   const double scale = (L.px1 - L.px0) / (L.x1 - L.x0);
   const double size = std::max(1.0, std::ceil(1.15 * dx * scale));  // a little overlap: no gaps where the flow stretches
   Scene s(L, "rendering " + png.filename().string());
@@ -373,10 +378,7 @@ ImageLayout render_grid(const std::filesystem::path& vti, const std::filesystem:
   img->GetOrigin(origin);
   img->GetSpacing(spacing);
   const int nx = dims[0], nz = dims[1];
-  if (opt.view) { L.x0 = (*opt.view)[0]; L.x1 = (*opt.view)[1]; L.z0 = (*opt.view)[2]; L.z1 = (*opt.view)[3]; }
-  else { L.x0 = origin[0]; L.x1 = origin[0] + (nx - 1) * spacing[0]; L.z0 = origin[1]; L.z1 = origin[1] + (nz - 1) * spacing[1]; }
-  if (!(L.x1 > L.x0 && L.z1 > L.z0)) throw std::invalid_argument("view must have x1 > x0 and z1 > z0");
-  lay_out(L, opt.width, opt.height);
+  set_view(L, opt, {origin[0], origin[0] + (nx - 1) * spacing[0], origin[1], origin[1] + (nz - 1) * spacing[1]});
 
   // the wet cells as quads, coloured per node (dry and solid nodes: no cell)
   vtkNew<vtkPoints> pts;
