@@ -41,6 +41,18 @@ struct OutputConfig {
   double diagnostics_interval = 0;  // energies, speeds, bed pressure to diagnostics.csv (0: output_interval)
 };
 
+// A piston wavemaker: the tank's left wall moves as X(t) (sph/piston_wavemaker.hpp). The
+// case gives the height or the stroke; the other is derived from the transfer function.
+struct WavemakerConfig {
+  bool enabled = false;
+  double period = 0;        // T, s
+  double height = 0;        // target H, m (resolved)
+  double stroke = 0;        // first-order stroke S (peak to peak), m (resolved)
+  double depth = 0;         // still-water depth at the paddle, m
+  bool second_order = true; // Madsen (1971) correction against the free second harmonic
+  double ramp_periods = 2;  // smooth start over this many periods
+};
+
 struct CaseConfig {
   std::filesystem::path file;
   std::string name;
@@ -54,6 +66,8 @@ struct CaseConfig {
   double settle = 0, settle_damping_time = 0.01;
   OutputConfig output;
   coupling::CouplingConfig coupling;  // grid and gauges
+  WavemakerConfig wavemaker;
+  double still_water_level = 0;        // z of the still free surface (top of the first fluid block)
   std::vector<std::string> overrides;  // --set keys applied over the file
   std::string effective_toml;          // the file with the overrides, as TOML
 };
