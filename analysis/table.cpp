@@ -35,6 +35,7 @@ Table read_csv_table(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot open");
   Table t;
+  std::vector<bool> text;  // label columns
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
@@ -50,14 +51,18 @@ Table read_csv_table(const std::filesystem::path& file) {
     if (cells.size() != t.names.size())
       throw std::runtime_error(file.string() + ": line " + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
                                " cells, the header has " + std::to_string(t.names.size()));
+    const bool first_row = t.columns.front().empty();
+    if (first_row) text.assign(cells.size(), false);
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const std::string c = trim(cells[i]);
-      if (c.empty()) { t.columns[i].push_back(std::nan("")); continue; }
       char* end = nullptr;
-      const double v = std::strtod(c.c_str(), &end);
-      if (end == c.c_str() || *end != '\0')
+      const double v = c.empty() ? 0.0 : std::strtod(c.c_str(), &end);
+      const bool number = !c.empty() && end != c.c_str() && *end == '\0';
+      // a column whose first cell is text (a gauge name) is a label column: NaN throughout
+      if (first_row && !c.empty() && !number) text[i] = true;
+      if (!number && !c.empty() && !text[i])
         throw std::runtime_error(file.string() + ": line " + std::to_string(lineno) + ": '" + c + "' in column " + t.names[i] + " is not a number");
-      t.columns[i].push_back(v);
+      t.columns[i].push_back(number && !text[i] ? v : std::nan(""));
     }
   }
   if (t.names.empty()) throw std::runtime_error(file.string() + ": no header row");

@@ -1,6 +1,7 @@
 #pragma once
 // A CSV table with a header row: what surfsph writes (diagnostics, front, exported gauges,
-// wave statistics) and what `surfsph plot table` draws. Empty cells read as NaN.
+// wave statistics) and what `surfsph plot table` draws. Empty cells read as NaN, and so does
+// a label column (one whose first cell is text, such as gauge names).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -91,6 +91,10 @@ void CaseRun::set_up() {
     sim_->damp_velocities(0.0);
     sim_->reset_clock();
   }
+  if (cfg_.wavemaker.enabled) {
+    const cases::WavemakerConfig& w = cfg_.wavemaker;
+    sim_->set_paddle(sph::PistonMotion::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods));
+  }
 }
 
 void CaseRun::write_output() {

@@ -4,6 +4,7 @@
 //   surfsph export gauges RUN --csv [--out DIR]
 //   surfsph render RUN [--what particles|grid] [--field F] [--t T | --from T0 --to T1 | --all] ...
 //   surfsph plot gauges RUN [--gauges LIST] [--quantity eta|U]
+//   surfsph waves RUN [--warmup N] [--period T] [--out DIR]
 //   surfsph plot table FILE.csv --x COL --y LIST [--log-x] [--log-y] [--slopes LIST] [--vertical]
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
 #include <cmath>
@@ -19,7 +20,9 @@
 #include "app/export_gauges.hpp"
 #include "app/plot_command.hpp"
 #include "app/render_command.hpp"
+#include "app/waves_command.hpp"
 #include "cases/case_config.hpp"
+#include "sph/piston_wavemaker.hpp"
 
 using namespace surfsph;
 
@@ -44,6 +47,17 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
               e.force_evaluations);
   const double rate = 4.5e6;  // force evaluations per second on 2 cores, as bench/ measures (README)
   std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
+  if (c.wavemaker.enabled) {
+    const cases::WavemakerConfig& w = c.wavemaker;
+    const double k = sph::wavenumber(w.period, w.depth, c.solver.g);
+    const sph::PistonMotion m = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods);
+    std::printf("  wavemaker      piston, T = %.4g s, d = %.4g m: k = %.4g 1/m, kd = %.4g, L = %.4g m, H/S = %.4g\n", w.period, w.depth,
+                k, k * w.depth, 2 * M_PI / k, sph::piston_transfer(k * w.depth));
+    std::printf("                 H = %.4g m, stroke S = %.4g m%s, ramp over %.3g periods\n", w.height, w.stroke,
+                w.second_order ? (", Madsen second-order amplitude " + std::to_string(m.a2) + " m").c_str() : " (first order)",
+                w.ramp_periods);
+    std::printf("                 Ursell number H L^2/d^3 = %.3g (second-order Stokes theory holds below 26.3)\n", w.ursell);
+  }
   const coupling::CouplingConfig& cc = c.coupling;
   if (cc.grid.enabled) {
     const grid::GridSpec g = grid::GridSpec::covering(cc.grid.x_min, cc.grid.x_max, cc.grid.z_min, cc.grid.z_max, cc.grid.spacing);
@@ -161,7 +175,25 @@ int main(int argc, char** argv) {
   plt_t->add_option("--title", tp.title, "Title (default: the file name)");
   plt_t->add_option("--out,-o", tp_out, "PNG file (default: the CSV's name with .png)");
   plt_t->add_option("--size", tp_size, "W,H in pixels")->delimiter(',')->expected(2)->check(CLI::Range(300, 8000));
+  app::WavesRequest wr;
+  std::string wr_run, wr_out;
+  double wr_period = NAN;
+  CLI::App* wav = cli.add_subcommand("waves", "Wave statistics at the gauges (zero up-crossing H, set-up, envelopes, breaking): CSV, JSON, PNG");
+  wav->add_option("run", wr_run, "Run folder (gauges.h5, case.toml)")->required()->check(CLI::ExistingDirectory);
+  wav->add_option("--warmup", wr.warmup_periods, "Periods left out at the start (plus each gauge's travel time)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  wav->add_option("--period", wr_period, "Wave period, s (default: the case's wavemaker)");
+  wav->add_option("--out,-o", wr_out, "Folder (default: RUN/waves)");
   return app::run_command_line(cli, argc, argv, [&] {
+    if (*wav) {
+      wr.run = wr_run;
+      wr.out = wr_out;
+      if (!std::isnan(wr_period)) wr.period = wr_period;
+      const app::WavesReport rep = app::waves_command(wr);
+      std::printf("%s", rep.summary.c_str());
+      for (const auto& n : rep.notes) std::fprintf(stderr, "[surfsph] %s\n", n.c_str());
+      for (const auto& f : rep.files) std::printf("%s\n", f.c_str());
+      return 0;
+    }
     if (*plt_g) {
       gp.run = gp_run;
       gp.out = gp_out;

@@ -1,1 +1,61 @@
 #pragma once
+// `surfsph waves RUN`: wave statistics along the flume from a run's gauges (SPEC §4,
+// analysis/waves.hpp): per gauge the zero up-crossing height, its scatter, set-up, crest and
+// trough envelopes, rms, mean period, the second-to-first harmonic ratio and the front angle;
+// and the breaking onset, the first gauge whose median front angle exceeds 60 degrees.
+//
+// Reads RUN/gauges.h5 and RUN/case.toml (the still-water level, gravity and the wavemaker's
+// period and target height). The primary series is eta = eta_kernel - still-water level; the
+// height of eta_top is reported alongside. Statistics are over t >= warmup_periods x T.
+//
+// Writes into OUT (default RUN/waves), each file through a temporary file and a rename:
+//   waves.csv   one row per gauge, sorted by x (columns below);
+//   waves.json  the same per gauge, the period, window, target height and `breaking`;
+//   waves.png   H, set-up, crest and trough envelopes along x with the breaking x dashed,
+//               only where there is a display (otherwise a note in `notes` says how).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace surfsph::app {
+
+struct WavesRequest {
+  std::filesystem::path run;
+  double warmup_periods = 2;     // periods left out at the start
+  std::optional<double> period;  // s; overrides the case's wavemaker period
+  std::filesystem::path out;     // "" : RUN/waves
+};
+
+// One gauge's row of waves.csv (NaN: not measurable, an empty CSV cell, null in JSON).
+struct GaugeWaves {
+  std::string gauge;
+  double x_m = 0, d_m = 0;        // position, still depth (still-water level - bed)
+  double t_start_s = 0;           // statistics from here: the warm-up plus the travel time from the paddle
+  std::size_t waves = 0;          // zero up-crossing waves after the warm-up
+  double H_m = 0, H_std_m = 0;    // mean height and its period-to-period standard deviation
+  double H_top_m = 0;             // mean height of eta_top (top particle + dx/2), for comparison
+  double setup_m = 0;             // mean eta
+  double crest_m = 0, trough_m = 0;  // max and min eta (envelopes)
+  double eta_rms_m = 0;           // rms of eta - mean
+  double H_over_d = 0;
+  double T_m_s = 0;               // mean zero up-crossing period
+  double front_angle_deg = 0;     // median front angle (analysis::front_steepness)
+  double a2_over_a1 = 0;          // second / first harmonic amplitude at 1/T
+};
+
+struct WavesReport {
+  std::vector<std::filesystem::path> files;  // written: waves.csv, waves.json (and waves.png)
+  std::vector<GaugeWaves> gauges;            // sorted by x
+  double period_s = 0, t_start_s = 0;
+  std::optional<std::size_t> breaking;       // index into gauges
+  std::string summary;                       // the per-gauge table, for stdout (files not listed)
+  std::vector<std::string> notes;            // for stderr (e.g. the PNG skipped without a display)
+};
+
+// Throws cases::CaseError for bad input (RUN without gauges.h5 or case.toml, no period from
+// the case or the request, a bad warm-up); a malformed gauges.h5 throws grid::SeriesFileError.
+// Prints nothing: the caller prints `summary` to stdout and `notes` to stderr.
+WavesReport waves_command(const WavesRequest& request);
+
+}  // namespace surfsph::app

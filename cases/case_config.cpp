@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <toml.hpp>
+
+#include "sph/piston_wavemaker.hpp"
 
 namespace surfsph::cases {
 
@@ -199,7 +202,7 @@ std::array<double, 2> range_key(Section& s, const std::string& key, std::array<d
 }
 
 std::vector<std::string> field_list(Section& s, const std::string& key, const std::vector<std::string>& def,
-                                    bool gauge) {
+                                    bool gauge, bool c_viscosity_sps) {
   const std::vector<std::string> v = s.strings(key, def);
   const auto& known = coupling::known_fields();
   for (const std::string& f : v) {
@@ -208,11 +211,57 @@ std::vector<std::string> field_list(Section& s, const std::string& key, const st
       for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
       s.fail(key, "unknown field \"" + f + "\" (known: " + list + ")");
     }
+    if (f == "nu_t" && c_viscosity_sps == false)
+      s.fail(key, "\"nu_t\" is the SPS eddy viscosity: it needs sph.viscosity = \"laminar+sps\"");
     if (gauge && (f == "vorticity" || f == "strain_rate"))
       s.fail(key, "\"" + f + "\" needs neighbours across x and is a grid field; gauges take vorticity_particles");
   }
   if (v.empty()) s.fail(key, "must name at least one field");
   return v;
+}
+
+// [wavemaker]: a piston paddle as the tank's left wall (sph/piston_wavemaker.hpp).
+void read_wavemaker(Section& top, CaseConfig& c) {
+  if (!top.has("wavemaker")) return;
+  Section s = top.table("wavemaker");
+  WavemakerConfig& w = c.wavemaker;
+  w.enabled = true;
+  s.choice("type", {"piston"}, "piston");
+  w.period = s.in_range("period", 0.1, 100.0, std::nullopt);
+  const double d_default = c.still_water_level - c.geometry.bed_z(0.0);
+  if (!(d_default > 0)) s.fail("depth", "the water at the paddle (x = 0) must be above the bed");
+  w.depth = s.positive("depth", d_default);
+  const bool has_h = s.has("height"), has_s = s.has("stroke");
+  if (has_h == has_s) s.fail(has_h ? "stroke" : "height", "give either height or stroke (the other is derived)");
+  const double m1 = sph::piston_transfer(sph::wavenumber(w.period, w.depth, c.solver.g) * w.depth);
+  if (has_h) {
+    w.height = s.positive("height");
+    w.stroke = w.height / m1;
+  } else {
+    w.stroke = s.positive("stroke");
+    w.height = w.stroke * m1;
+  }
+  if (w.height > 0.8 * w.depth) s.fail(has_h ? "height" : "stroke", "the wave height " + describe(w.height) + " m would break at the paddle (H/d > 0.8)");
+  // Madsen's correction is second-order Stokes theory: valid for Ursell numbers
+  // H L^2 / d^3 below 8 pi^2 / 3 (about 26). "auto" applies it only there; SF05 (U = 48) is
+  // beyond it, and there the correction overshoots (H at G1 +18 % at dx = 10 mm).
+  {
+    const double k = sph::wavenumber(w.period, w.depth, c.solver.g), L = 2.0 * std::numbers::pi / k;
+    w.ursell = w.height * L * L / std::pow(w.depth, 3);
+    const toml::value* so = s.raw("second_order");
+    if (!so || (so->is_string() && so->as_string().str == "auto")) {
+      w.second_order = w.ursell < 8.0 * std::numbers::pi * std::numbers::pi / 3.0;
+    } else if (so->is_boolean()) {
+      w.second_order = so->as_boolean();
+    } else {
+      s.fail("second_order", "must be true, false or \"auto\"");
+    }
+  }
+  w.ramp_periods = s.in_range("ramp_periods", 0.0, 100.0, 2.0);
+  if (w.stroke > 0.5 * c.geometry.tank_length) s.fail("stroke", "exceeds half the tank length");
+  s.finish();
+  if (c.solver.g <= 0) s.fail("period", "a wavemaker needs gravity > 0");
+  c.geometry.paddle_reach = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods).max_excursion();
 }
 
 // [coupling], [grid] and [gauges]: the Eulerian outputs (coupling/coupler.hpp).
@@ -237,7 +286,7 @@ void read_coupling(Section& top, CaseConfig& c) {
     if (gr.spacing < 0.1 * c.solver.dx) s.fail("spacing", "must be at least dx/10 (finer nodes see no more detail)");
     const double nodes = ((x[1] - x[0]) / gr.spacing + 1) * ((z[1] - z[0]) / gr.spacing + 1);
     if (nodes > 5e7) s.fail("spacing", "gives " + describe(nodes) + " nodes (at most 5e7)");
-    gr.fields = field_list(s, "fields", gr.fields, false);
+    gr.fields = field_list(s, "fields", gr.fields, false, c.solver.viscosity == sph::ViscosityType::laminar_sps);
     gr.interval = s.in_range("interval", 0.0, c.t_end, 0.0);
     gr.vti_interval = s.in_range("vti_interval", 0.0, c.t_end, c.output_interval);
     if (gr.interval == 0 && gr.vti_interval == 0) s.fail("interval", "grid.interval and grid.vti_interval are both 0: the grid would never be written");
@@ -249,7 +298,7 @@ void read_coupling(Section& top, CaseConfig& c) {
     ga.interval = s.in_range("interval", 0.0, c.t_end, std::min(0.01, c.t_end));
     if (s.has("points") && !(ga.interval > 0)) s.fail("interval", "must be > 0");
     ga.z_top = s.in_range("z_top", g.bed_min(), g.tank_height, g.tank_height);
-    ga.fields = field_list(s, "fields", ga.fields, true);
+    ga.fields = field_list(s, "fields", ga.fields, true, c.solver.viscosity == sph::ViscosityType::laminar_sps);
     std::set<std::string> names;
     for (Section& p : s.tables("points")) {
       coupling::GaugeSpec gs;
@@ -396,8 +445,11 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     if (h_over_dx < 0.5 || h_over_dx > 2.5)
       sp.fail("dx_over_h", "h/dx = " + describe(h_over_dx) + " is outside 0.5-2.5 (dx_over_h must be in [0.4, 2])");
     s.h = s.dx / c.dx_over_h;
-    const std::string visc = sp.choice("viscosity", {"artificial", "laminar"}, "artificial");
-    s.viscosity = visc == "laminar" ? sph::ViscosityType::laminar : sph::ViscosityType::artificial;
+    const std::string visc = sp.choice("viscosity", {"artificial", "laminar", "laminar+sps"}, "artificial");
+    s.viscosity = visc == "laminar" ? sph::ViscosityType::laminar
+                : visc == "laminar+sps" ? sph::ViscosityType::laminar_sps : sph::ViscosityType::artificial;
+    s.sps_cs = sp.in_range("sps_cs", 0.0, 0.5, 0.12);
+    s.sps_ci = sp.in_range("sps_ci", 0.0, 0.1, 0.0066);
     s.alpha = sp.in_range("alpha", 0.0, 1.0, 0.02);
     const std::string dens = sp.choice("density", {"none", "shepard", "molteni2009", "fourtakas2019"}, "none");
     s.density = dens == "shepard" ? sph::DensityTreatment::shepard
@@ -443,6 +495,8 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     if (c.output.diagnostics_interval == 0) c.output.diagnostics_interval = c.output_interval;
     o.finish();
   }
+  c.still_water_level = g.fluid.front().z1;
+  read_wavemaker(top, c);
   read_coupling(top, c);
   top.finish();
   return c;

@@ -30,6 +30,7 @@ struct Geometry {
   std::vector<std::array<double, 2>> bed;  // polyline (x, z) from x = 0 to x = tank_length
   std::vector<FluidBlock> fluid;
   int wall_layers = 2;                     // dynamic boundaries
+  double paddle_reach = 0;                 // how far a wavemaker's paddle retreats behind x = 0, m
   double bed_z(double x) const;            // piecewise-linear bed height
   double bed_min() const;                  // lowest bed point
 };
@@ -49,7 +50,8 @@ struct WavemakerConfig {
   double height = 0;        // target H, m (resolved)
   double stroke = 0;        // first-order stroke S (peak to peak), m (resolved)
   double depth = 0;         // still-water depth at the paddle, m
-  bool second_order = true; // Madsen (1971) correction against the free second harmonic
+  bool second_order = false; // Madsen (1971) correction against the free second harmonic (resolved from "auto")
+  double ursell = 0;         // H L^2 / d^3 at the paddle
   double ramp_periods = 2;  // smooth start over this many periods
 };
 

@@ -135,9 +135,19 @@ Scene build_scene(const CaseConfig& c) {
       }
     }
   }
+  // A piston wavemaker: the left wall above the bed is the paddle (its particles move), and
+  // the bed runs on behind it as far as the paddle retreats, so no fluid follows it into a gap.
+  if (c.wavemaker.enabled) {
+    const double z_bed0 = g.bed_z(0.0);
+    for (std::size_t a = scene.fluid; a < P.size(); ++a)
+      if (P.x[a] < 0 && P.z[a] > z_bed0) P.moving[a] = 1;
+    const int n_back = static_cast<int>(std::ceil((g.paddle_reach + dx) / dx)) + layers;
+    for (int k = 0; k < layers; ++k)
+      for (int i = 0; i < n_back; ++i) add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0});
+  }
   scene.walls = P.size() - scene.fluid;
 
-  const double margin = (layers + 2) * dx;
+  const double margin = (layers + 2) * dx + g.paddle_reach;
   const double bed_min = g.bed_min();
   // open top: splashes may rise well above the tank before falling back in
   scene.box = {-margin, bed_min - margin, g.tank_length + margin, bed_min + 2.0 * g.tank_height + 1.0};
@@ -149,7 +159,7 @@ std::size_t count_outside_tank(const sph::Particles& P, const Geometry& g) {
   for (std::size_t a = 0; a < P.size(); ++a) {
     if (P.kind[a] == sph::Kind::lost) { ++n; continue; }
     if (P.kind[a] != sph::Kind::fluid) continue;
-    if (P.x[a] < 0 || P.x[a] > g.tank_length || P.z[a] < g.bed_z(P.x[a])) ++n;
+    if (P.x[a] < -g.paddle_reach || P.x[a] > g.tank_length || P.z[a] < g.bed_z(P.x[a])) ++n;
   }
   return n;
 }

@@ -10,7 +10,7 @@
 namespace surfsph::coupling {
 
 const std::vector<std::string>& known_fields() {
-  static const std::vector<std::string> f{"u", "w", "speed", "p", "rho", "vorticity", "vorticity_particles", "strain_rate"};
+  static const std::vector<std::string> f{"u", "w", "speed", "p", "rho", "vorticity", "vorticity_particles", "strain_rate", "nu_t"};
   return f;
 }
 
@@ -19,6 +19,7 @@ const char* field_units(const std::string& f) {
   if (f == "p") return "Pa";
   if (f == "rho") return "kg/m^3";
   if (f == "vorticity" || f == "vorticity_particles" || f == "strain_rate") return "1/s";
+  if (f == "nu_t") return "m^2/s";
   return "";
 }
 
@@ -66,6 +67,14 @@ void Coupler::prepare_particle_fields(sph::Simulation& sim, const std::vector<st
     for (std::size_t a = 0; a < P.size(); ++a) p_[a] = sim.eos().pressure(P.rho[a]);
   }
   if (contains(wanted, "vorticity_particles")) sim.vorticity(omega_);
+  nu_t_ = sim.scheme().eddy_viscosity();
+  if (contains(wanted, "nu_t")) {
+    if (!nu_t_) throw std::invalid_argument("coupling: nu_t needs the SPS closure (sph.viscosity = \"laminar+sps\")");
+    if (nu_t_->size() != P.size()) {  // before the first force evaluation: a start from rest has no strain
+      zeros_.assign(P.size(), 0.0);
+      nu_t_ = &zeros_;
+    }
+  }
 }
 
 std::vector<ParticleField> Coupler::particle_fields(const std::vector<std::string>& wanted) const {
@@ -77,6 +86,7 @@ std::vector<ParticleField> Coupler::particle_fields(const std::vector<std::strin
     else if (f == "rho") v = P_->rho;
     else if (f == "p") v = p_;
     else if (f == "vorticity_particles") v = omega_;
+    else if (f == "nu_t") v = *nu_t_;
     else throw std::invalid_argument("coupling: '" + f + "' is not a particle field");
     out.push_back({f, field_units(f), v});
   }

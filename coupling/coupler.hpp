@@ -20,8 +20,9 @@
 namespace surfsph::coupling {
 
 // Fields a grid or gauge may hold: projected u, w, p (pressure), rho, vorticity_particles
-// (the particles' vorticity, SPEC §2, projected); derived on the grid: speed (|u| of the
-// projected velocity), vorticity (du/dz - dw/dx by finite differences), strain_rate (|S|).
+// (the particles' vorticity, SPEC §2, projected), nu_t (the SPS eddy viscosity, projected);
+// derived on the grid: speed (|u| of the projected velocity), vorticity (du/dz - dw/dx by
+// finite differences), strain_rate (|S|).
 const std::vector<std::string>& known_fields();
 const char* field_units(const std::string& field);
 
@@ -80,6 +81,8 @@ class Coupler {
   grid::NodeFields grid_;
   std::vector<GaugeSample> gauges_;
   std::vector<double> p_, omega_;  // particle pressure and vorticity, when asked for
+  const std::vector<double>* nu_t_ = nullptr;  // the SPS eddy viscosity, if the scheme has it
+  std::vector<double> zeros_;
   const sph::Particles* P_ = nullptr;
   double wall_s_ = 0;
 };

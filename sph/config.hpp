@@ -6,7 +6,7 @@
 namespace surfsph::sph {
 
 enum class KernelType { cubic, wendland };
-enum class ViscosityType { artificial, laminar };
+enum class ViscosityType { artificial, laminar, laminar_sps };
 enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
 enum class WallType { dynamic, repulsive };
 
@@ -20,6 +20,7 @@ struct SolverConfig {
   double rho0 = 1000, c0 = 20, gamma = 7, g = 9.81;
   double alpha = 0.02;       // artificial viscosity
   double nu = 1e-6;          // laminar viscosity, m^2/s
+  double sps_cs = 0.12, sps_ci = 0.0066;  // SPS Smagorinsky and isotropic constants (Dl = dx)
   double delta = 0.1;        // density diffusion coefficient
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off

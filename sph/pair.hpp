@@ -13,6 +13,7 @@ struct ParticleView {
   const double *x, *z, *u, *w, *rho, *m, *nx, *nz;
   const double *p, *prho2, *cs;  // pressure, P/rho^2, sound speed: derived once per evaluation
   const Kind* kind;
+  const double *tau_xx = nullptr, *tau_xz = nullptr, *tau_zz = nullptr;  // SPS stress / rho (if computed)
 };
 
 struct Self {  // particle a

@@ -23,11 +23,17 @@ struct Particles {
   std::vector<double> nx, nz;
   std::vector<Kind> kind;
   std::vector<std::uint32_t> id;  // stable across re-sorting
+  // boundary particles moved by a prescribed motion (the wavemaker): 1 = the paddle, whose
+  // particles sit at rest_x + X(t); 0 = fixed
+  std::vector<std::uint8_t> moving;
+  std::vector<double> rest_x;
 
   std::size_t size() const { return x.size(); }
 
   void add(Kind k, double x_, double z_, double m_, double rho_, double nx_ = 0, double nz_ = 0) {
     id.push_back(static_cast<std::uint32_t>(x.size()));
+    moving.push_back(0);
+    rest_x.push_back(x_);
     x.push_back(x_); z.push_back(z_); u.push_back(0); w.push_back(0);
     rho.push_back(rho_); m.push_back(m_); nx.push_back(nx_); nz.push_back(nz_); kind.push_back(k);
   }

@@ -1,5 +1,6 @@
 // make_scheme: resolves the run-time choices of SolverConfig into one WcsphScheme
-// instantiation (2 kernels x 2 viscosities x 3 diffusions x 2 XSPH x 2 walls).
+// instantiation (2 kernels x 3 viscosities x 3 diffusions x 2 XSPH x 2 walls).
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -10,6 +11,7 @@
 #include "sph/density_diffusion_molteni2009.hpp"
 #include "sph/kernels.hpp"
 #include "sph/laminar_viscosity_lo_shao2002.hpp"
+#include "sph/sps_dalrymple_rogers2006.hpp"
 #include "sph/wcsph_scheme.hpp"
 #include "sph/xsph_monaghan1989.hpp"
 
@@ -20,6 +22,7 @@ template <class T>
 std::string name_of(const T&) {
   if constexpr (std::is_same_v<T, ArtificialViscosityMonaghan1992>) return "artificial viscosity (Monaghan 1992)";
   else if constexpr (std::is_same_v<T, LaminarViscosityLoShao2002>) return "laminar viscosity (Lo & Shao 2002)";
+  else if constexpr (std::is_same_v<T, LaminarSps>) return "laminar viscosity (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006)";
   else if constexpr (std::is_same_v<T, DensityDiffusionMolteni2009>) return "density diffusion (Molteni & Colagrossi 2009)";
   else if constexpr (std::is_same_v<T, DensityDiffusionFourtakas2019>) return "density diffusion (Fourtakas et al. 2019)";
   else if constexpr (std::is_same_v<T, NoTerm>) return "";
@@ -35,13 +38,15 @@ std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   const double diff_coef = 2.0 * c.delta * c.h * c.c0;
 
   using KernelV = std::variant<CubicSpline, Wendland>;
-  using ViscV = std::variant<ArtificialViscosityMonaghan1992, LaminarViscosityLoShao2002>;
+  using ViscV = std::variant<ArtificialViscosityMonaghan1992, LaminarViscosityLoShao2002, LaminarSps>;
   using DiffV = std::variant<NoTerm, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019>;
   using WallV = std::variant<BoundaryDynamicCrespo2007, BoundaryRepulsiveMonaghanKos1999>;
 
   KernelV kernel = c.kernel == KernelType::cubic ? KernelV{CubicSpline(c.h)} : KernelV{Wendland(c.h)};
-  ViscV visc = c.viscosity == ViscosityType::artificial ? ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h, eta2}}
-                                                        : ViscV{LaminarViscosityLoShao2002{c.nu, eta2}};
+  ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h, eta2}};
+  if (c.viscosity == ViscosityType::laminar) visc = LaminarViscosityLoShao2002{c.nu, eta2};
+  if (c.viscosity == ViscosityType::laminar_sps)
+    visc = LaminarSps{{c.nu, eta2}, {std::pow(c.sps_cs * c.dx, 2), c.sps_ci * c.dx * c.dx}};
   DiffV diff = NoTerm{};
   if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef, eta2};
   if (c.density == DensityTreatment::fourtakas2019)

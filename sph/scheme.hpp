@@ -24,6 +24,9 @@ class Scheme {
   // neighbours, with the kernel-gradient correction (vorticity_bonet_lok1999.hpp).
   virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;
   virtual double support() const = 0;
+  // The SPS eddy viscosity nu_t of each particle at the last force evaluation (m^2/s), or
+  // nullptr when the scheme has no SPS closure.
+  virtual const std::vector<double>* eddy_viscosity() const { return nullptr; }
   virtual const char* description() const = 0;
 };
 

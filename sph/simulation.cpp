@@ -21,7 +21,7 @@ void Simulation::resort() {
 
 void Simulation::step() {
   if (steps_ > 0 && steps_ % cfg_.resort_period == 0) resort();
-  last_dt_ = integrator_.step(P_, cells_, *scheme_);
+  last_dt_ = integrator_.step(P_, cells_, *scheme_, time_, paddle_ ? &*paddle_ : nullptr);
   time_ += last_dt_;
   ++steps_;
   cells_current_ = false;

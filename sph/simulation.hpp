@@ -3,6 +3,7 @@
 // globals: several simulations can live in one process (the tests rely on it).
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "grid/cell_list.hpp"
 #include "sph/config.hpp"
@@ -28,6 +29,8 @@ class Simulation {
   Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box);
 
   void step();
+  // The paddle's motion: particles with `moving` set follow it from the clock's t = 0.
+  void set_paddle(const PistonMotion& m) { paddle_ = m; }
   // Dynamic relaxation: scales every fluid velocity by `factor` (used while a case settles
   // from its lattice start into discrete equilibrium, before its clock starts).
   void damp_velocities(double factor);
@@ -61,6 +64,7 @@ class Simulation {
   std::unique_ptr<Scheme> scheme_;
   grid::CellList cells_;
   SymplecticIntegrator integrator_;
+  std::optional<PistonMotion> paddle_;
   TaitEos eos_;
   double time_ = 0, last_dt_ = 0;
   std::int64_t steps_ = 0;

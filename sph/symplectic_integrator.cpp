@@ -5,7 +5,7 @@
 
 namespace surfsph::sph {
 
-double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme) {
+double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, const PistonMotion* paddle) {
   const int n = static_cast<int>(P.size());
   const double rho0 = cfg_.rho0;
   auto wall_rho = [&](double rho) {
@@ -34,6 +34,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
       P.rho[a] += half * R.drho[a];
     } else if (P.kind[a] == Kind::wall) {
       P.rho[a] = wall_rho(P.rho[a] + half * R.drho[a]);
+      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + half); P.u[a] = paddle->velocity(t + half); }
     }
   }
 
@@ -44,7 +45,11 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     if (P.kind[a] == Kind::lost) continue;
     const double eps = -R.drho[a] / P.rho[a] * dt;
     const double rho = rho0_[a] * (2.0 - eps) / (2.0 + eps);
-    if (P.kind[a] == Kind::wall) { P.rho[a] = wall_rho(rho); continue; }
+    if (P.kind[a] == Kind::wall) {
+      P.rho[a] = wall_rho(rho);
+      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
+      continue;
+    }
     P.rho[a] = rho;
     P.u[a] = u0_[a] + dt * R.ax[a];
     P.w[a] = w0_[a] + dt * R.az[a];

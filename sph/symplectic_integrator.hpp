@@ -11,6 +11,7 @@
 #include "grid/cell_list.hpp"
 #include "sph/config.hpp"
 #include "sph/particles.hpp"
+#include "sph/piston_wavemaker.hpp"
 #include "sph/scheme.hpp"
 
 namespace surfsph::sph {
@@ -18,9 +19,10 @@ namespace surfsph::sph {
 class SymplecticIntegrator {
  public:
   explicit SymplecticIntegrator(const SolverConfig& cfg) : cfg_(cfg) {}
-  // Advances P by one step; `cells` is rebuilt on the positions of each stage.
+  // Advances P by one step from time t; `cells` is rebuilt on the positions of each stage.
+  // Moving boundary particles follow `paddle` (if given) exactly at each stage's time.
   // Returns the step taken.
-  double step(Particles& P, grid::CellList& cells, Scheme& scheme);
+  double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t = 0, const PistonMotion* paddle = nullptr);
   const Rates& last_rates() const { return rates_; }
 
  private:

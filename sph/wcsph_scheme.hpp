@@ -24,9 +24,15 @@ class WcsphScheme final : public Scheme {
   double support() const override { return kernel_.support(); }
   const char* description() const override { return desc_.c_str(); }
 
+  const std::vector<double>* eddy_viscosity() const override {
+    if constexpr (has_stress) return &nu_t_;
+    return nullptr;
+  }
+
   void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) override {
     const int n = static_cast<int>(P.size());
     derive(P);
+    if constexpr (has_stress) sps_stress(P, cells);
     R.resize(n);
     const ParticleView V = view(P);
     const double radius = kernel_.support();
@@ -122,7 +128,28 @@ class WcsphScheme final : public Scheme {
   }
   ParticleView view(const Particles& P) const {
     return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data(), P.m.data(), P.nx.data(), P.nz.data(),
-            p_.data(), prho2_.data(), cs_.data(), P.kind.data()};
+            p_.data(), prho2_.data(), cs_.data(), P.kind.data(), txx_.data(), txz_.data(), tzz_.data()};
+  }
+
+  static constexpr bool has_stress = requires { Viscosity::needs_stress; };
+
+  // SPS: the velocity gradient of every fluid particle over all its neighbours, then tau/rho.
+  void sps_stress(const Particles& P, const grid::CellList& cells) {
+    const int n = static_cast<int>(P.size());
+    txx_.assign(n, 0.0); txz_.assign(n, 0.0); tzz_.assign(n, 0.0); nu_t_.assign(n, 0.0);
+    const double radius = kernel_.support();
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      if (P.kind[a] != Kind::fluid) continue;
+      double ux = 0, uz = 0, wx = 0, wz = 0;
+      cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
+        const double VF = P.m[b] / P.rho[b] * kernel_.grad_factor(std::sqrt(r2));
+        const double du = P.u[b] - P.u[a], dw = P.w[b] - P.w[a];
+        ux += du * VF * rx; uz += du * VF * rz;
+        wx += dw * VF * rx; wz += dw * VF * rz;
+      });
+      visc_.sps.stress(ux, uz, wx, wz, txx_[a], txz_[a], tzz_[a], nu_t_[a]);
+    }
   }
 
   Kernel kernel_;
@@ -134,6 +161,7 @@ class WcsphScheme final : public Scheme {
   double h_, eta2_, g_;
   std::string desc_;
   std::vector<double> p_, prho2_, cs_, filtered_;
+  std::vector<double> txx_, txz_, tzz_, nu_t_;  // SPS (empty without it)
 };
 
 }  // namespace surfsph::sph

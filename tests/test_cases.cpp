@@ -5,6 +5,7 @@
 
 #include "analysis/series.hpp"
 #include "app/case_run.hpp"
+#include "app/waves_command.hpp"
 #include "grid/series_file.hpp"
 #include "testing.hpp"
 
@@ -80,4 +81,34 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   EXPECT_NEAR(analysis::interpolate(sim, 2.0), analysis::interpolate(exp, 2.0), 0.1);
   EXPECT_EQ(r.lost, 0u);
   EXPECT_EQ(r.outside_tank_max, 0u);
+}
+
+// The SF05 flume, short and coarse: dx = 20 mm, the ramp over one period, four periods. G1's
+// zero-upcrossing height over the waves after the ramp and the travel time (periods 2-4)
+// against the target H = 0.105 m within 10 %: at 20 mm the wave is 5 particles high, and the
+// two reference codes at this dx give +1 % and +3 % at G1 after 12 periods (issue 4), so 10 %
+// leaves room for the shorter window without hiding a wrong stroke (a first-order-only or
+// halved stroke is off by 20 % or more). Mass is exact, nothing is lost or leaves the tank.
+TEST(Flume, CoarseSF05WaveHeightAtG1) {
+  const auto out = surfsph::testing::scratch_dir("flume_coarse");
+  cases::CaseConfig c = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
+                                         {"sph.dx=0.02", "wavemaker.ramp_periods=1", "time.t_end=9.68", "time.settle=0.5",
+                                          "output.particles=false", "grid.vti_interval=5.0",
+                                          "gauges.fields=[\"u\"]"});
+  app::CaseRun run(c, {out, 2, false});
+  const app::RunResult r = run.run();
+  ASSERT_TRUE(r.completed()) << r.status;
+  EXPECT_EQ(r.mass_drift, 0.0);
+  EXPECT_EQ(r.lost, 0u);
+  EXPECT_EQ(r.outside_tank_max, 0u);
+  app::WavesRequest req;
+  req.run = out;
+  req.warmup_periods = 1;
+  const app::WavesReport w = app::waves_command(req);
+  const app::GaugeWaves& g1 = w.gauges.front();
+  ASSERT_EQ(g1.gauge, "G1");
+  std::printf("  G1: %zu waves from t = %.2f s, H = %.4f m (target 0.105), a2/a1 = %.3f, set-up %.4f m\n", g1.waves, g1.t_start_s,
+              g1.H_m, g1.a2_over_a1, g1.setup_m);
+  EXPECT_GE(g1.waves, 2u);
+  EXPECT_NEAR(g1.H_m, 0.105, 0.1 * 0.105);
 }

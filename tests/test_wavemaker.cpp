@@ -1,1 +1,167 @@
+// The piston wavemaker (dispersion, transfer function, Madsen's second order, the ramp, the
+// paddle particles in a run) and the SPS closure.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "cases/case_config.hpp"
+#include "cases/geometry.hpp"
+#include "sph/piston_wavemaker.hpp"
+#include "sph/scheme.hpp"
+#include "sph/simulation.hpp"
+#include "sph/sps_dalrymple_rogers2006.hpp"
+#include "testing.hpp"
+
+using namespace surfsph;
+
+TEST(Wavemaker, DispersionAndTransferFunctionForSF05) {
+  // SPEC §1: T = 2.42 s at d0 = 0.34 m: k = 1.479 1/m, kd = 0.503, L = 4.247 m, H/S = 0.502,
+  // S = 0.209 m for H = 0.105 m
+  const double g = 9.81, T = 2.42, d = 0.34;
+  const double k = sph::wavenumber(T, d, g), w = 2 * std::numbers::pi / T;
+  EXPECT_NEAR(g * k * std::tanh(k * d), w * w, 1e-12 * w * w);
+  EXPECT_NEAR(k, 1.479, 0.0005);
+  EXPECT_NEAR(k * d, 0.503, 0.0005);
+  EXPECT_NEAR(2 * std::numbers::pi / k, 4.247, 0.001);
+  EXPECT_NEAR(sph::piston_transfer(k * d), 0.502, 0.0005);
+  EXPECT_NEAR(0.105 / sph::piston_transfer(k * d), 0.209, 0.0005);
+  // limits: shallow water H/S -> kd, deep water -> 2
+  EXPECT_NEAR(sph::piston_transfer(1e-3) / 1e-3, 1.0, 1e-3);
+  EXPECT_NEAR(sph::piston_transfer(20.0), 2.0, 1e-12);
+  // deep water: k = w^2 / g
+  EXPECT_NEAR(sph::wavenumber(1.0, 50.0, g), std::pow(2 * std::numbers::pi, 2) / g, 1e-9);
+}
+
+TEST(Wavemaker, MadsenSecondOrderAndTheRamp) {
+  const double g = 9.81, T = 2.42, d = 0.34, H = 0.105;
+  const double k = sph::wavenumber(T, d, g), kd = k * d, m1 = sph::piston_transfer(kd);
+  // Madsen (1971): H^2 / (32 d) (3 cosh kd / sinh^3 kd - 2 / m1), by hand: 0.019758 m
+  EXPECT_NEAR(sph::madsen_second_order_amplitude(H, k, d), H * H / (32 * d) * (3 * std::cosh(kd) / std::pow(std::sinh(kd), 3) - 2 / m1), 1e-15);
+  EXPECT_NEAR(sph::madsen_second_order_amplitude(H, k, d), 0.019758, 1e-6);
+  const sph::PistonMotion m = sph::PistonMotion::make(T, H, d, g, true, 2.0);
+  EXPECT_NEAR(m.a1, 0.5 * 0.209028, 1e-6);
+  EXPECT_DOUBLE_EQ(m.position(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(m.velocity(0.0), 0.0);
+  const double w = 2 * std::numbers::pi / T;
+  for (double t : {5.0, 7.3, 11.9}) {  // after the ramp: the full motion
+    EXPECT_NEAR(m.position(t), m.a1 * std::sin(w * t) + m.a2 * std::sin(2 * w * t), 1e-15);
+    EXPECT_NEAR(m.velocity(t), m.a1 * w * std::cos(w * t) + 2 * m.a2 * w * std::cos(2 * w * t), 1e-14);
+  }
+  // U = dX/dt everywhere, ramp included, and both continuous at the ramp's end
+  for (double t = 0.05; t < 8.0; t += 0.137) {
+    const double e = 1e-6, fd = (m.position(t + e) - m.position(t - e)) / (2 * e);
+    EXPECT_NEAR(m.velocity(t), fd, 1e-7) << t;
+  }
+  EXPECT_NEAR(m.position(4.84 - 1e-9), m.position(4.84 + 1e-9), 1e-8);
+  EXPECT_NEAR(m.max_excursion(), 0.5 * 0.209028 + 0.019758, 1e-5);
+  EXPECT_EQ(sph::PistonMotion::make(T, H, d, g, false, 2.0).a2, 0.0);
+}
+
+namespace {
+const char* small_flume = R"(
+[geometry]
+tank_length = 2.0
+tank_height = 0.3
+bed = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.05]]
+[[geometry.fluid]]
+x = [0.0, 2.0]
+z = [0.0, 0.15]
+[sph]
+dx = 0.02
+viscosity = "laminar+sps"
+[wavemaker]
+period = 1.0
+height = 0.03
+ramp_periods = 0.5
+[time]
+t_end = 0.5
+)";
+}  // namespace
+
+// The paddle in a run: its particles sit exactly at rest_x + X(t) with U(t); the bed runs on
+// behind it; fixed walls stay put; no fluid gets behind the paddle.
+TEST(Wavemaker, PaddleParticlesFollowTheMotion) {
+  const cases::CaseConfig c = cases::load_case(surfsph::testing::write_case("small_flume", small_flume));
+  ASSERT_TRUE(c.wavemaker.enabled);
+  EXPECT_NEAR(c.wavemaker.depth, 0.15, 1e-12);
+  EXPECT_NEAR(c.wavemaker.stroke * sph::piston_transfer(sph::wavenumber(1.0, 0.15, 9.81) * 0.15), 0.03, 1e-12);
+  cases::Scene scene = cases::build_scene(c);
+  std::size_t paddle = 0, behind = 0;
+  for (std::size_t a = 0; a < scene.particles.size(); ++a) {
+    paddle += scene.particles.moving[a];
+    behind += scene.particles.kind[a] == sph::Kind::wall && !scene.particles.moving[a] && scene.particles.x[a] < -c.geometry.paddle_reach;
+  }
+  EXPECT_EQ(paddle, 2u * 17u);  // two layers from the bed to 2 dx above the tank top (0.3 m at dx = 0.02)
+  EXPECT_GT(behind, 0u);         // the bed continues behind the paddle's farthest retreat
+  const sph::Particles start = scene.particles;
+  sph::Simulation sim(c.solver, std::move(scene.particles), scene.box);
+  const auto& w = c.wavemaker;
+  const sph::PistonMotion m = sph::PistonMotion::make(w.period, w.height, w.depth, 9.81, w.second_order, w.ramp_periods);
+  sim.set_paddle(m);
+  double min_gap = 1e9, max_stroke = 0;
+  while (sim.time() < 0.5) {
+    sim.step();
+    const sph::Particles& P = sim.particles();
+    double x_paddle = -1e9, x_fluid = 1e9;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.moving[a]) {
+        ASSERT_NEAR(P.x[a], P.rest_x[a] + m.position(sim.time()), 1e-12);
+        ASSERT_NEAR(P.u[a], m.velocity(sim.time()), 1e-12);
+        x_paddle = std::max(x_paddle, P.x[a]);
+        max_stroke = std::max(max_stroke, std::abs(P.x[a] - P.rest_x[a]));
+      }
+      if (P.kind[a] == sph::Kind::fluid) x_fluid = std::min(x_fluid, P.x[a]);
+    }
+    min_gap = std::min(min_gap, x_fluid - x_paddle);
+  }
+  EXPECT_GT(min_gap, 0.0) << "fluid got behind the paddle";
+  EXPECT_GT(max_stroke, 0.005);  // the paddle really moved
+  // fixed walls did not move (ids are stable across re-sorting)
+  const sph::Particles& P = sim.particles();
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::wall && !P.moving[a]) {
+      const std::uint32_t i = P.id[a];
+      ASSERT_EQ(P.x[a], start.x[i]);
+      ASSERT_EQ(P.z[a], start.z[i]);
+    }
+  EXPECT_EQ(sim.diagnostics().lost, 0u);
+}
+
+// SPS (SPEC §2): simple shear u = gamma z has |S| = gamma, nu_t = (C_s dx)^2 gamma,
+// tau_xz/rho = nu_t gamma, tau_xx/rho = tau_zz/rho = -(2/3) C_I dx^2 gamma^2.
+TEST(Sps, SimpleShearStressAndEddyViscosity) {
+  const double dx = 0.01, cs = 0.12, ci = 0.0066, gamma = 3.0;
+  const sph::SpsDalrympleRogers2006 sps{std::pow(cs * dx, 2), ci * dx * dx};
+  double txx, txz, tzz, nu_t;
+  sps.stress(0.0, gamma, 0.0, 0.0, txx, txz, tzz, nu_t);
+  EXPECT_NEAR(nu_t, std::pow(cs * dx, 2) * gamma, 1e-18);
+  EXPECT_NEAR(txz, nu_t * gamma, 1e-18);
+  EXPECT_NEAR(txx, -(2.0 / 3.0) * ci * dx * dx * gamma * gamma, 1e-18);
+  EXPECT_NEAR(tzz, txx, 1e-18);
+  // the scheme's own gradient on a lattice in shear: nu_t within the lattice moment of
+  // the Wendland gradient (3.3 %, see sph/vorticity_bonet_lok1999.hpp)
+  sph::SolverConfig cfg;
+  cfg.dx = dx;
+  cfg.h = dx / 0.77;
+  cfg.viscosity = sph::ViscosityType::laminar_sps;
+  sph::Particles P;
+  for (double z = 0.005; z < 0.3; z += dx)
+    for (double x = 0.005; x < 0.3; x += dx) {
+      P.add(sph::Kind::fluid, x, z, 1000 * dx * dx, 1000);
+      P.u.back() = gamma * z;
+    }
+  grid::CellList cells({-0.1, -0.1, 0.4, 0.4}, 2 * cfg.h);
+  cells.build(P.x, P.z);
+  auto scheme = sph::make_scheme(cfg);
+  sph::Rates R;
+  scheme->evaluate(P, cells, R);
+  ASSERT_NE(scheme->eddy_viscosity(), nullptr);
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (std::abs(P.x[a] - 0.15) < 0.1 && std::abs(P.z[a] - 0.15) < 0.1) {
+      EXPECT_NEAR((*scheme->eddy_viscosity())[a] / (std::pow(cs * dx, 2) * gamma), 1.0, 0.04);
+    }
+  // and a scheme without SPS has none
+  cfg.viscosity = sph::ViscosityType::laminar;
+  EXPECT_EQ(sph::make_scheme(cfg)->eddy_viscosity(), nullptr);
+}
