@@ -83,8 +83,8 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   EXPECT_EQ(r.outside_tank_max, 0u);
 }
 
-// The SF05 flume, short and coarse: dx = 20 mm, the ramp over one period, four periods. G1's
-// zero-upcrossing height over the waves after the ramp and the travel time (periods 2-4)
+// The SF05 flume, short and coarse: dx = 20 mm, the ramp over one period, five periods. G1's
+// zero-upcrossing height over the complete waves after the ramp and the travel time (from t = 2T)
 // against the target H = 0.105 m within 10 %: at 20 mm the wave is 5 particles high, and the
 // two reference codes at this dx give +1 % and +3 % at G1 after 12 periods (issue 4), so 10 %
 // leaves room for the shorter window without hiding a wrong stroke (a first-order-only or
@@ -92,7 +92,7 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
 TEST(Flume, CoarseSF05WaveHeightAtG1) {
   const auto out = surfsph::testing::scratch_dir("flume_coarse");
   cases::CaseConfig c = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
-                                         {"sph.dx=0.02", "wavemaker.ramp_periods=1", "time.t_end=9.68", "time.settle=0.5",
+                                         {"sph.dx=0.02", "wavemaker.ramp_periods=1", "time.t_end=12.1", "time.settle=0.5",
                                           "output.particles=false", "grid.vti_interval=5.0",
                                           "gauges.fields=[\"u\"]"});
   app::CaseRun run(c, {out, 2, false});
