@@ -87,8 +87,9 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
 // zero-upcrossing height over the complete waves after the ramp and the travel time (from t = 2T)
 // against the target H = 0.105 m within 10 %: at 20 mm the wave is 5 particles high, and the
 // two reference codes at this dx give +1 % and +3 % at G1 after 12 periods (issue 4), so 10 %
-// leaves room for the shorter window without hiding a wrong stroke (a first-order-only or
-// halved stroke is off by 20 % or more). Mass is exact, nothing is lost or leaves the tank.
+// leaves room for the shorter window without hiding a wrong stroke (Madsen's correction
+// beyond its range reads 18 % high, a halved stroke 50 % low). Mass is exact, nothing is
+// lost or leaves the tank.
 TEST(Flume, CoarseSF05WaveHeightAtG1) {
   const auto out = surfsph::testing::scratch_dir("flume_coarse");
   cases::CaseConfig c = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
