@@ -7,7 +7,8 @@ mode=${1:-run}
 case "$mode" in run|test) ;; *) echo "usage: $0 [run|test]" >&2; exit 2 ;; esac
 
 packages=(g++ cmake make pkg-config libeigen3-dev libvtk9-dev libhdf5-dev libfftw3-dev libtoml11-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev xvfb xauth python3-vtk9 python3-h5py hdf5-tools)
+          libcli11-dev nlohmann-json3-dev libgtest-dev xvfb xauth libx11-dev libgl1-mesa-dri python3-vtk9 python3-h5py
+          hdf5-tools)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
