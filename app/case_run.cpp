@@ -1,6 +1,10 @@
 #include "app/case_run.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +18,7 @@
 #endif
 
 #include "cases/geometry.hpp"
+#include "grid/series_file.hpp"
 #include "viz/grid_vti.hpp"
 #include "viz/particle_vtu.hpp"
 
@@ -45,56 +50,174 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   return e;
 }
 
-CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {}
+void ensure_writable(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw OutputFolderError("output folder " + dir.string() + ": cannot be created: " + ec.message());
+  const std::filesystem::path probe = dir / ".surfsph-write-probe";
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw OutputFolderError("output folder " + dir.string() + ": not writable: " + std::strerror(errno));
+  const char text[] = "surfsph checks that this folder takes files\n";
+  const bool ok = ::write(fd, text, sizeof text - 1) == ssize_t(sizeof text - 1) && ::fsync(fd) == 0;
+  const int err = errno;
+  ::close(fd);
+  std::filesystem::remove(probe, ec);
+  if (!ok) throw OutputFolderError("output folder " + dir.string() + ": cannot write: " + std::strerror(err));
+  const auto space = std::filesystem::space(dir, ec);
+  if (!ec && space.available < (std::uintmax_t(16) << 20))
+    throw OutputFolderError("output folder " + dir.string() + ": only " + std::to_string(space.available >> 10) + " KiB free");
+}
+
+CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {
+  const std::string& f = opt_.fault;
+  if (f.empty()) return;
+  long long a = 0, b = 0;
+  if (std::sscanf(f.c_str(), "kill-in-checkpoint:%lld", &a) == 1) fault_.kill_in_checkpoint = int(a);
+  else if (std::sscanf(f.c_str(), "zero-density:%lld", &a) == 1) fault_.zero_density_step = a;
+  else if (std::sscanf(f.c_str(), "throw-out:%lld:%lld", &a, &b) == 2) { fault_.throw_out_step = a; fault_.throw_out_count = int(b); }
+  else throw cases::CaseError("SURFSPH_FAULT='" + f + "': not a known fault");
+}
 
 void CaseRun::set_up() {
 #ifdef _OPENMP
   if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
 #endif
+  if (!opt_.out_dir.empty()) ensure_writable(opt_.out_dir);  // before any work
   cases::Scene scene = cases::build_scene(cfg_);
   sim_ = std::make_unique<sph::Simulation>(cfg_.solver, std::move(scene.particles), scene.box);
-  if (!opt_.out_dir.empty()) {
-    std::filesystem::create_directories(opt_.out_dir);
-    // the case as run (the file with any --set overrides), beside its outputs
-    if (!cfg_.effective_toml.empty()) {
-      std::string head = "# " + cfg_.file.string() + " as run by surfsph";
-      for (const std::string& o : cfg_.overrides) head += ", --set " + o;
-      viz::write_atomically(opt_.out_dir / "case.toml", head + "\n" + cfg_.effective_toml);
-    }
-    if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
-    diag_log_ = CsvLog(opt_.out_dir / "diagnostics.csv",
-                       "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,"
-                       "u_max_m_per_s,lost,outside_tank,p_bed_Pa");
-    if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", "t_s,x_front_m");
-  }
   const coupling::CouplingConfig& cc = cfg_.coupling;
   if (cc.grid.enabled || !cc.gauges.gauges.empty()) {
     const cases::Geometry geo = cfg_.geometry;
     coupler_.emplace(cc, cfg_.solver, [geo](double x) { return geo.bed_z(x); }, geo.tank_length);
-    if (!opt_.out_dir.empty()) {
-      if (coupler_->has_gauges()) gauge_rec_.emplace(opt_.out_dir / "gauges.h5", *coupler_, cfg_.name);
-      if (cc.grid.enabled && cc.grid.interval > 0) grid_rec_.emplace(opt_.out_dir / "grid.h5", *coupler_, cfg_.name);
-      if (cc.grid.enabled && cc.grid.vti_interval > 0) {
-        std::filesystem::create_directories(opt_.out_dir / "grid");
-        grid_pvd_.emplace(opt_.out_dir / "grid.pvd");
-      }
-    }
   }
-  if (cfg_.settle > 0) {
-    // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
-    if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
-    while (sim_->time() < cfg_.settle && !(opt_.stop && *opt_.stop)) {
-      sim_->step();
-      sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
-    }
-    settle_steps_ = sim_->steps();
-    sim_->damp_velocities(0.0);
-    sim_->reset_clock();
+  if (opt_.resume) {
+    Checkpoint& c = *opt_.resume;
+    sim_->restore(std::move(c.particles), c.time, c.steps, c.last_dt);
+    progress_ = c.progress;
+    ++progress_.segments;
+    if (!opt_.out_dir.empty()) resume_outputs(progress_);
+    opt_.resume.reset();
+  } else {
+    if (!opt_.out_dir.empty()) set_up_outputs();
+    settle();
   }
   if (cfg_.wavemaker.enabled) {
     const cases::WavemakerConfig& w = cfg_.wavemaker;
     sim_->set_paddle(sph::PistonMotion::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods));
   }
+}
+
+namespace {
+const char* kDiagnosticsHeader =
+    "t_s,step,dt_s,kinetic_J_per_m,potential_J_per_m,internal_J_per_m,total_J_per_m,u_max_m_per_s,lost,outside_tank,p_bed_Pa";
+const char* kFrontHeader = "t_s,x_front_m";
+const char* kLostHeader = "id,t_s,x_m,z_m,u_m_per_s,w_m_per_s";
+}  // namespace
+
+void CaseRun::set_up_outputs() {
+  // the case as run (the file with any --set overrides), beside its outputs
+  if (!cfg_.effective_toml.empty()) {
+    std::string head = "# " + cfg_.file.string() + " as run by surfsph";
+    for (const std::string& o : cfg_.overrides) head += ", --set " + o;
+    viz::write_atomically(opt_.out_dir / "case.toml", head + "\n" + cfg_.effective_toml);
+  }
+  std::error_code ec;
+  std::filesystem::remove(opt_.out_dir / "checkpoint.h5", ec);  // an earlier run's: never continue it by mistake
+  if (cfg_.output.particles) pvd_.emplace(opt_.out_dir / "particles.pvd");
+  diag_log_ = CsvLog(opt_.out_dir / "diagnostics.csv", kDiagnosticsHeader);
+  lost_log_ = CsvLog(opt_.out_dir / "lost.csv", kLostHeader);
+  if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", kFrontHeader);
+  if (coupler_) {
+    const coupling::CouplingConfig& cc = cfg_.coupling;
+    if (coupler_->has_gauges()) gauge_rec_.emplace(opt_.out_dir / "gauges.h5", *coupler_, cfg_.name);
+    if (cc.grid.enabled && cc.grid.interval > 0) grid_rec_.emplace(opt_.out_dir / "grid.h5", *coupler_, cfg_.name);
+    if (cc.grid.enabled && cc.grid.vti_interval > 0) {
+      std::filesystem::create_directories(opt_.out_dir / "grid");
+      grid_pvd_.emplace(opt_.out_dir / "grid.pvd");
+    }
+  }
+}
+
+namespace {
+// A series file continued from a checkpoint: its first `rows` samples are copied into a
+// fresh file (an HDF5 file whose writer was killed cannot be reopened for writing). The
+// old file is kept as FILE.restart until the copy is complete, so a kill during the copy
+// loses nothing either.
+template <class Recorder>
+void resume_series(std::optional<Recorder>& rec, const std::filesystem::path& file, const coupling::Coupler& c,
+                   const std::string& name, std::int64_t rows) {
+  const std::filesystem::path old = file.string() + ".restart";
+  if (!std::filesystem::exists(old)) {
+    if (!std::filesystem::exists(file)) throw CheckpointError("cannot continue: " + file.string() + " is missing");
+    std::filesystem::rename(file, old);
+  }
+  {
+    const grid::SeriesReader reader(old);
+    rec.emplace(file, c, name);
+    rec->replay(reader, static_cast<std::size_t>(rows));
+    rec->flush();
+  }
+  std::filesystem::remove(old);
+}
+
+std::vector<std::pair<double, std::string>> pvd_members(const std::vector<double>& t, const char* folder, const char* stem,
+                                                         const char* ext) {
+  std::vector<std::pair<double, std::string>> m;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    char name[96];
+    std::snprintf(name, sizeof name, "%s/%s_%05zu.%s", folder, stem, i, ext);
+    m.emplace_back(t[i], name);
+  }
+  return m;
+}
+}  // namespace
+
+void CaseRun::resume_outputs(const RunProgress& p) {
+  const std::filesystem::path& out = opt_.out_dir;
+  std::error_code ec;
+  std::filesystem::remove(out / "checkpoint.h5.tmp", ec);  // a checkpoint the kill interrupted
+  if (!cfg_.effective_toml.empty()) {
+    std::string head = "# " + cfg_.file.string() + " as continued by surfsph (segment " + std::to_string(p.segments) + ")";
+    for (const std::string& o : cfg_.overrides) head += ", --set " + o;
+    viz::write_atomically(out / "case.toml", head + "\n" + cfg_.effective_toml);
+  }
+  if (cfg_.output.particles) {
+    pvd_.emplace(out / "particles.pvd");
+    pvd_->restore(pvd_members(p.particle_pvd_t, "particles", "particles", "vtu"));
+  }
+  diag_log_ = CsvLog::resume(out / "diagnostics.csv", kDiagnosticsHeader, p.diagnostics.size());
+  lost_log_ = CsvLog::resume(out / "lost.csv", kLostHeader, std::size_t(p.lost_rows));
+  if (cfg_.output.front_interval > 0) front_log_ = CsvLog::resume(out / "front.csv", kFrontHeader, p.front.size());
+  if (coupler_) {
+    const coupling::CouplingConfig& cc = cfg_.coupling;
+    if (coupler_->has_gauges()) resume_series(gauge_rec_, out / "gauges.h5", *coupler_, cfg_.name, p.gauge_samples);
+    if (cc.grid.enabled && cc.grid.interval > 0) resume_series(grid_rec_, out / "grid.h5", *coupler_, cfg_.name, p.grid_samples);
+    if (cc.grid.enabled && cc.grid.vti_interval > 0) {
+      grid_pvd_.emplace(out / "grid.pvd");
+      grid_pvd_->restore(pvd_members(p.grid_pvd_t, "grid", "grid", "vti"));
+    }
+  }
+  // the schedule continues from the counts
+  next_output_ = p.output_index * cfg_.output_interval;
+  next_diag_ = p.diagnostics.size() * cfg_.output.diagnostics_interval;
+  next_front_ = p.front.size() * cfg_.output.front_interval;
+  next_gauge_ = p.gauge_samples * cfg_.coupling.gauges.interval;
+  next_grid_ = p.grid_samples * cfg_.coupling.grid.interval;
+  next_vti_ = p.vti_index * cfg_.coupling.grid.vti_interval;
+  lost_total_ = std::size_t(p.lost_rows);
+}
+
+void CaseRun::settle() {
+  if (cfg_.settle <= 0) return;
+  // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
+  if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
+  while (sim_->time() < cfg_.settle && !(opt_.stop && *opt_.stop)) {
+    sim_->step();
+    sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
+  }
+  progress_.settle_steps = sim_->steps();
+  sim_->damp_velocities(0.0);
+  sim_->reset_clock();
 }
 
 void CaseRun::write_output() {
@@ -104,14 +227,15 @@ void CaseRun::write_output() {
                       cfg_.output.particle_fields.end();
     if (vort) sim_->vorticity(vorticity_);
     char name[64];
-    std::snprintf(name, sizeof name, "particles_%05d.vtu", output_index_);
+    std::snprintf(name, sizeof name, "particles_%05d.vtu", progress_.output_index);
     std::filesystem::create_directories(opt_.out_dir / "particles");
     viz::write_particles_vtu(opt_.out_dir / "particles" / name, sim_->particles(), sim_->eos(), sim_->time(),
                              {cfg_.output.particle_fields, vort ? &vorticity_ : nullptr, cfg_.solver.dx});
     pvd_->add(sim_->time(), std::string("particles/") + name);
   }
-  ++output_index_;
-  next_output_ = output_index_ * cfg_.output_interval;
+  progress_.particle_pvd_t.push_back(sim_->time());
+  ++progress_.output_index;
+  next_output_ = progress_.output_index * cfg_.output_interval;
   output_wall_ += now_s() - t0;
 }
 
@@ -124,8 +248,8 @@ void CaseRun::sample_coupling(bool final) {
     const double t0 = now_s();
     if (gauge_rec_) gauge_rec_->record(t, samples);
     output_wall_ += now_s() - t0;
-    ++gauge_samples_;
-    next_gauge_ = gauge_samples_ * cc.gauges.interval;
+    ++progress_.gauge_samples;
+    next_gauge_ = progress_.gauge_samples * cc.gauges.interval;
   }
   const bool h5 = cc.grid.enabled && cc.grid.interval > 0 && t >= next_grid_ - eps;
   const bool vti = cc.grid.enabled && cc.grid.vti_interval > 0 && t >= next_vti_ - eps;
@@ -134,18 +258,19 @@ void CaseRun::sample_coupling(bool final) {
     const double t0 = now_s();
     if (h5) {
       if (grid_rec_) grid_rec_->record(t, f);
-      ++grid_samples_;
-      next_grid_ = grid_samples_ * cc.grid.interval;
+      ++progress_.grid_samples;
+      next_grid_ = progress_.grid_samples * cc.grid.interval;
     }
     if (vti) {
       if (grid_pvd_) {
         char name[64];
-        std::snprintf(name, sizeof name, "grid_%05d.vti", vti_index_);
+        std::snprintf(name, sizeof name, "grid_%05d.vti", progress_.vti_index);
         viz::write_grid_vti(opt_.out_dir / "grid" / name, f, t);
         grid_pvd_->add(t, std::string("grid/") + name);
       }
-      ++vti_index_;
-      next_vti_ = vti_index_ * cc.grid.vti_interval;
+      progress_.grid_pvd_t.push_back(t);
+      ++progress_.vti_index;
+      next_vti_ = progress_.vti_index * cc.grid.vti_interval;
     }
     output_wall_ += now_s() - t0;
   }
@@ -169,10 +294,10 @@ void CaseRun::record_front() {
   const sph::Particles& P = sim_->particles();
   for (std::size_t a = 0; a < P.size(); ++a)
     if (P.kind[a] == sph::Kind::fluid) x_front = std::max(x_front, P.x[a]);
-  front_.t.push_back(sim_->time());
-  front_.y.push_back(x_front);
+  progress_.front.t.push_back(sim_->time());
+  progress_.front.y.push_back(x_front);
   front_log_.row("%.6f,%.6f", sim_->time(), x_front);
-  next_front_ = front_.t.size() * cfg_.output.front_interval;
+  next_front_ = progress_.front.size() * cfg_.output.front_interval;
 }
 
 void CaseRun::record_diagnostics() {
@@ -191,12 +316,88 @@ void CaseRun::record_diagnostics() {
     ++n;
   }
   row.p_bed = n ? sum / n : 0.0;
-  outside_max_ = std::max(outside_max_, row.outside_tank);
-  diag_.push_back(row);
+  progress_.outside_max = std::max(progress_.outside_max, row.outside_tank);
+  progress_.diagnostics.push_back(row);
   const sph::Diagnostics& d = row.d;
   diag_log_.row("%.6f,%lld,%.4e,%.9e,%.9e,%.9e,%.9e,%.6e,%zu,%zu,%.6e", row.t, static_cast<long long>(row.steps),
                 row.dt, d.kinetic, d.potential, d.internal, d.total(), d.u_max, d.lost, row.outside_tank, row.p_bed);
-  next_diag_ = diag_.size() * cfg_.output.diagnostics_interval;
+  next_diag_ = progress_.diagnostics.size() * cfg_.output.diagnostics_interval;
+}
+
+void CaseRun::record_lost(const std::vector<sph::LostParticle>& lost) {
+  for (const sph::LostParticle& l : lost) {
+    lost_log_.row("%u,%.9g,%.9g,%.9g,%.6g,%.6g", l.id, l.t, l.x, l.z, l.u, l.w);
+    if (lost_log_) ++progress_.lost_rows;
+    if (opt_.progress && lost_total_ < 20)
+      std::fprintf(stderr, "[surfsph] particle %u left the domain at t = %.6g s, (x, z) = (%.4g, %.4g) m, (u, w) = (%.3g, %.3g) m/s\n",
+                   l.id, l.t, l.x, l.z, l.u, l.w);
+    ++lost_total_;
+    lost_.push_back(l);
+  }
+}
+
+// What stops the run as failed after this step ("" to go on).
+std::string CaseRun::check_guards(const sph::StepReport& rep) {
+  char why[400];
+  if (rep.nonfinite > 0) {
+    static const char* kinds[] = {"fluid", "wall", "lost"};
+    std::snprintf(why, sizeof why,
+                  "blow-up: %s = non-finite in step %lld (t = %.6g s) at particle %u (%s, last finite at x = %.6g m, z = %.6g m); "
+                  "%zu particles non-finite",
+                  rep.bad_field, static_cast<long long>(sim_->steps()), sim_->time(), rep.bad_id,
+                  kinds[static_cast<int>(rep.bad_kind)], rep.bad_x, rep.bad_z, rep.nonfinite);
+    return why;
+  }
+  if (!(sim_->last_dt() > cfg_.guard.dt_floor * estimate_dt(cfg_))) {
+    std::snprintf(why, sizeof why, "blow-up: time step %.3g s collapsed below %.3g of the resting one at t = %.6g s, step %lld",
+                  sim_->last_dt(), cfg_.guard.dt_floor, sim_->time(), static_cast<long long>(sim_->steps()));
+    return why;
+  }
+  if (!rep.lost.empty() &&
+      double(lost_total_) > cfg_.guard.max_lost_fraction * double(sim_->particles().count(sph::Kind::fluid) + lost_total_)) {
+    const sph::LostParticle& l = rep.lost.back();
+    std::snprintf(why, sizeof why,
+                  "%zu fluid particles left the domain, beyond guard.max_lost_fraction = %.3g (the last: particle %u at t = %.6g s, "
+                  "x = %.6g m, z = %.6g m; all in lost.csv)",
+                  lost_total_, cfg_.guard.max_lost_fraction, l.id, l.t, l.x, l.z);
+    return why;
+  }
+  return "";
+}
+
+void CaseRun::inject_faults() {
+  sph::Particles& P = sim_->particles();
+  const std::int64_t step = sim_->steps();
+  if (step == fault_.zero_density_step) {
+    for (std::size_t a = 0; a < P.size(); ++a)
+      if (P.kind[a] == sph::Kind::fluid) { P.rho[a] = 0.0; break; }
+  }
+  if (step == fault_.throw_out_step) {
+    int moved = 0;
+    for (std::size_t a = 0; a < P.size() && moved < fault_.throw_out_count; ++a)
+      if (P.kind[a] == sph::Kind::fluid) { P.x[a] = 1e3; ++moved; }
+  }
+}
+
+void CaseRun::write_checkpoint(double segment_wall_s) {
+  if (opt_.out_dir.empty()) return;
+  flush_series(true);  // the series files hold at least the rows the checkpoint counts
+  Checkpoint c;
+  c.case_toml = cfg_.effective_toml;
+  c.time = sim_->time();
+  c.last_dt = sim_->last_dt();
+  c.steps = sim_->steps();
+  c.particles = sim_->particles();
+  c.progress = progress_;
+  c.progress.wall_s += segment_wall_s;
+  c.progress.output_wall_s += output_wall_;
+  if (coupler_) c.progress.coupling_wall_s += coupler_->wall_s();
+  ++checkpoints_written_;
+  std::function<void()> midway;
+  if (checkpoints_written_ == fault_.kill_in_checkpoint) midway = [] { std::raise(SIGKILL); };
+  app::write_checkpoint(opt_.out_dir / "checkpoint.h5", c, midway);
+  last_checkpoint_wall_ = now_s();
+  last_checkpoint_step_ = sim_->steps();
 }
 
 void CaseRun::report_progress(double wall_s, bool final) {
@@ -218,65 +419,99 @@ void CaseRun::report_progress(double wall_s, bool final) {
 RunResult CaseRun::run() {
   set_up();
   RunResult r;
-  r.start = sim_->diagnostics(cfg_.geometry.bed_min());
+  const bool fresh = progress_.segments == 1;
+  if (fresh) progress_.start = sim_->diagnostics(cfg_.geometry.bed_min());
+  r.start = progress_.start;
   const std::size_t n_total = sim_->particles().size();
   r.walls = sim_->particles().count(sph::Kind::wall);
   r.fluid = n_total - r.walls;
-  write_output();
-  if (cfg_.output.front_interval > 0) record_front();
-  record_diagnostics();
 
   const double t0 = now_s();
+  last_checkpoint_wall_ = t0;
   output_wall_ = 0;
-  sample_coupling(false);
   double last_progress = 0;
-  // a step this much below the resting one means the run has blown up
-  const double dt_floor = 1e-4 * estimate_dt(cfg_);
-  while (sim_->time() < cfg_.t_end - 1e-12) {
-    if (opt_.stop && *opt_.stop) { r.status = "interrupted"; break; }
-    sim_->step();
-    if (!(sim_->last_dt() > dt_floor)) {
-      char why[160];
-      std::snprintf(why, sizeof why, "failed: time step %.3g s collapsed (blow-up) at t = %.6g s, step %lld",
-                    sim_->last_dt(), sim_->time(), static_cast<long long>(sim_->steps()));
-      r.status = why;
-      break;
+  const cases::CheckpointConfig& ck = cfg_.checkpoint;
+  try {
+    if (fresh) {  // the t = 0 outputs (a continued run has them already)
+      write_output();
+      if (cfg_.output.front_interval > 0) record_front();
+      record_diagnostics();
+      sample_coupling(false);
     }
-    if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
-    if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
-    if (sim_->time() >= next_output_ - 1e-12) write_output();
-    sample_coupling(false);
-    const double wall = now_s() - t0;
-    if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
+    while (sim_->time() < cfg_.t_end - 1e-12) {
+      if (opt_.stop && *opt_.stop) { r.status = "interrupted"; break; }
+      inject_faults();
+      const sph::StepReport& rep = sim_->step();
+      record_lost(rep.lost);
+      if (const std::string why = check_guards(rep); !why.empty()) {
+        if (rep.nonfinite > 0) sim_->rollback();  // keep the last good state for the checkpoint
+        r.status = "failed: " + why;
+        break;
+      }
+      if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
+      if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
+      if (sim_->time() >= next_output_ - 1e-12) write_output();
+      sample_coupling(false);
+      const double now = now_s(), wall = now - t0;
+      if ((ck.interval_steps > 0 && sim_->steps() % ck.interval_steps == 0) ||
+          (ck.interval_minutes > 0 && now - last_checkpoint_wall_ >= 60.0 * ck.interval_minutes))
+        write_checkpoint(wall);
+      if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
+    }
+  } catch (const std::exception& e) {  // an output failed (full disk, folder gone): stop, keep what can be kept
+    r.status = std::string("failed: ") + e.what();
   }
-  flush_series(true);
-  r.wall_s = now_s() - t0;
-  r.output_wall_s = output_wall_;
-  if (coupler_) r.coupling_wall_s = coupler_->wall_s();
-  r.grid_samples = grid_samples_;
-  r.gauge_samples = gauge_samples_;
-  report_progress(r.wall_s, true);
+  try {
+    flush_series(true);
+  } catch (const std::exception& e) {
+    if (r.completed()) r.status = std::string("failed: ") + e.what();
+  }
+  const double segment_wall = now_s() - t0;
+  r.checkpoint = "";
+  if (!opt_.out_dir.empty() && sim_->steps() != last_checkpoint_step_) {
+    try {
+      write_checkpoint(segment_wall);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "[surfsph] %s\n", e.what());
+      if (r.completed()) r.status = std::string("failed: ") + e.what();
+    }
+  }
+  if (last_checkpoint_step_ >= 0) r.checkpoint = (opt_.out_dir / "checkpoint.h5").string();
+  r.wall_s = progress_.wall_s + segment_wall;
+  r.output_wall_s = progress_.output_wall_s + output_wall_;
+  r.coupling_wall_s = progress_.coupling_wall_s + (coupler_ ? coupler_->wall_s() : 0.0);
+  r.grid_samples = progress_.grid_samples;
+  r.gauge_samples = progress_.gauge_samples;
+  r.segments = progress_.segments;
+  r.lost_particles = lost_;
+  report_progress(segment_wall, true);
 
   r.end = sim_->diagnostics(cfg_.geometry.bed_min());
   r.steps = sim_->steps();
-  r.settle_steps = settle_steps_;
+  r.settle_steps = progress_.settle_steps;
   r.force_evaluations = sim_->force_evaluations();
   r.particles = n_total;
   r.lost = r.end.lost;
-  r.outside_tank_max = std::max(outside_max_, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
+  r.outside_tank_max = std::max(progress_.outside_max, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
 #ifdef _OPENMP
   r.threads = omp_get_max_threads();
 #endif
   r.mass_drift = (r.end.mass - r.start.mass) / r.start.mass;
   r.energy_drift = (r.end.total() - r.start.total()) / std::max(1e-300, std::abs(r.start.total()));
-  r.front = front_;
-  r.diagnostics = diag_;
+  r.front = progress_.front;
+  r.diagnostics = progress_.diagnostics;
   if (r.completed() && r.end.fluid == 0) r.status = "failed: every fluid particle left the domain";
-  diag_log_.close();
-  front_log_.close();
-  if (gauge_rec_) gauge_rec_->close();
-  if (grid_rec_) grid_rec_->close();
-  if (!opt_.out_dir.empty()) write_summary(r);
+  try {
+    diag_log_.close();
+    front_log_.close();
+    lost_log_.close();
+    if (gauge_rec_) gauge_rec_->close();
+    if (grid_rec_) grid_rec_->close();
+    if (!opt_.out_dir.empty()) write_summary(r);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "[surfsph] %s\n", e.what());
+    if (r.completed()) r.status = std::string("failed: ") + e.what();
+  }
   return r;
 }
 
@@ -288,6 +523,8 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["scheme"] = sim_->scheme().description();
   j["t_end_s"] = sim_->time();
   j["wall_time_s"] = r.wall_s;
+  j["segments"] = r.segments;
+  if (!r.checkpoint.empty()) j["checkpoint_file"] = "checkpoint.h5";
   j["steps"] = r.steps;
   j["settle"] = {{"simulated_s", cfg_.settle}, {"steps", r.settle_steps}};
   j["force_evaluations_per_step"] = 2;
@@ -299,6 +536,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["energy"] = {{"start_J_per_m", r.start.total()}, {"end_J_per_m", r.end.total()}, {"drift", r.energy_drift},
                  {"kinetic_end_J_per_m", r.end.kinetic}};
   j["particles_lost"] = r.lost;
+  j["lost_file"] = "lost.csv";
   j["fluid_outside_tank_max"] = r.outside_tank_max;
   j["max_speed_end_m_per_s"] = r.end.u_max;
   if (!r.front.t.empty()) j["front_file"] = "front.csv";

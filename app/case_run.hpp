@@ -10,6 +10,7 @@
 #include <string>
 
 #include "analysis/series.hpp"
+#include "app/checkpoint.hpp"
 #include "app/csv_log.hpp"
 #include "cases/case_config.hpp"
 #include "coupling/coupler.hpp"
@@ -25,16 +26,23 @@ struct RunOptions {
   // Polled between steps: when it turns true the run stops cleanly (outputs and summary
   // written, status "interrupted"). The program sets it from SIGINT/SIGTERM.
   const volatile std::sig_atomic_t* stop = nullptr;
+  // Continue from this checkpoint of the run in out_dir (`surfsph run --restart`).
+  std::optional<Checkpoint> resume;
+  // Fault injection for the tests (SURFSPH_FAULT): "kill-in-checkpoint:K" (SIGKILL in the
+  // middle of this process's K-th checkpoint), "zero-density:S" (one fluid particle's density
+  // set to 0 after step S: a blow-up), "throw-out:S:N" (N fluid particles moved out of the
+  // domain after step S).
+  std::string fault;
 };
 
-// One row of diagnostics.csv.
-struct DiagnosticsRow {
-  double t, dt;
-  std::int64_t steps;
-  sph::Diagnostics d;
-  double p_bed;  // mean over fluid particles within 1.5 dx of the bed of P + rho0 g (z - z_bed)
-  std::size_t outside_tank;
+// The output folder cannot be used (not creatable, not writable, full): exit 2, nothing run.
+class OutputFolderError : public cases::CaseError {
+ public:
+  using cases::CaseError::CaseError;
 };
+// Creates `dir` and proves it writable (a probe file written, synced and removed).
+void ensure_writable(const std::filesystem::path& dir);
+
 
 struct RunResult {
   // "completed", "interrupted", or "failed: <why>" (the run stopped early; its outputs so
@@ -46,6 +54,9 @@ struct RunResult {
   std::int64_t settle_steps = 0;  // steps spent settling before t = 0 (not timed)
   std::size_t particles = 0, fluid = 0, walls = 0, lost = 0, outside_tank_max = 0;
   int threads = 1;
+  int segments = 1;              // 1 + the restarts this run went through
+  std::string checkpoint;        // the newest checkpoint's file ("" when none)
+  std::vector<sph::LostParticle> lost_particles;  // this segment's, in order
   double mass_drift = 0, energy_drift = 0;
   sph::Diagnostics start, end;
   analysis::Series front;  // t, max x of the fluid (if the case records it)
@@ -79,35 +90,48 @@ class CaseRun {
   const coupling::Coupler* coupler() const { return coupler_ ? &*coupler_ : nullptr; }
 
  private:
+  struct Fault {
+    int kill_in_checkpoint = 0;
+    std::int64_t zero_density_step = -1, throw_out_step = -1;
+    int throw_out_count = 0;
+  };
   void set_up();
+  void set_up_outputs();
+  void resume_outputs(const RunProgress& p);
+  void settle();
   void write_output();
   void record_front();
   void record_diagnostics();
+  void record_lost(const std::vector<sph::LostParticle>& lost);
   void sample_coupling(bool final);
   void flush_series(bool force);
   void report_progress(double wall_s, bool final);
+  std::string check_guards(const sph::StepReport& rep);
+  void inject_faults();
+  void write_checkpoint(double segment_wall_s);
   void write_summary(const RunResult& r) const;
 
   cases::CaseConfig cfg_;
   RunOptions opt_;
+  Fault fault_;
   std::unique_ptr<sph::Simulation> sim_;
   std::optional<viz::PvdCollection> pvd_;
-  int output_index_ = 0;
+  // counters, logs kept so far, start diagnostics: what a checkpoint saves
+  RunProgress progress_;
   double next_output_ = 0, next_front_ = 0, next_diag_ = 0, next_log_wall_ = 0;
-  CsvLog diag_log_, front_log_;
-  std::vector<DiagnosticsRow> diag_;
-  std::size_t outside_max_ = 0;
-  std::int64_t settle_steps_ = 0;
-  analysis::Series front_;
+  CsvLog diag_log_, front_log_, lost_log_;
+  std::size_t lost_total_ = 0;
+  std::vector<sph::LostParticle> lost_;
   std::vector<double> vorticity_;
+  int checkpoints_written_ = 0;
+  double last_checkpoint_wall_ = 0;
+  std::int64_t last_checkpoint_step_ = -1;
   // the Eulerian side (absent when the case has neither grid nor gauges)
   std::optional<coupling::Coupler> coupler_;
   std::optional<coupling::GaugeRecorder> gauge_rec_;
   std::optional<coupling::GridRecorder> grid_rec_;
   std::optional<viz::PvdCollection> grid_pvd_;
   double next_gauge_ = 0, next_grid_ = 0, next_vti_ = 0, last_flush_wall_ = 0, output_wall_ = 0;
-  std::int64_t grid_samples_ = 0, gauge_samples_ = 0;
-  int vti_index_ = 0;
 };
 
 }  // namespace surfsph::app

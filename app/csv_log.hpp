@@ -1,7 +1,10 @@
 #pragma once
 // A CSV time series written row by row and flushed after each row, so that a run killed at
-// any moment keeps every row it computed.
+// any moment keeps every row it computed. A failed write (full disk) throws.
+#include <cerrno>
 #include <cstdarg>
+#include <cstring>
+#include <fstream>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -12,14 +15,43 @@ namespace surfsph::app {
 class CsvLog {
  public:
   CsvLog() = default;
-  CsvLog(const std::filesystem::path& file, const std::string& header) : f_(std::fopen(file.c_str(), "w")) {
-    if (!f_) throw std::runtime_error("cannot write " + file.string());
+  CsvLog(const std::filesystem::path& file, const std::string& header)
+      : f_(std::fopen(file.c_str(), "w")), name_(file.filename().string()) {
+    if (!f_) throw std::runtime_error("cannot write " + file.string() + ": " + std::strerror(errno));
     std::fprintf(f_, "%s\n", header.c_str());
-    std::fflush(f_);
+    check();
   }
-  CsvLog(CsvLog&& o) noexcept : f_(o.f_) { o.f_ = nullptr; }
+  // Continuing a run: keeps the header and the first `rows` rows of `file` (a run killed
+  // after its checkpoint may have written more), then appends.
+  static CsvLog resume(const std::filesystem::path& file, const std::string& header, std::size_t rows) {
+    std::ifstream in(file);
+    std::string line, kept;
+    if (!in || !std::getline(in, line) || line != header)
+      throw std::runtime_error("cannot continue " + file.string() + ": missing, or not the header this run writes");
+    kept = line + "\n";
+    std::size_t n = 0;
+    while (n < rows && std::getline(in, line)) { kept += line + "\n"; ++n; }
+    if (n < rows)
+      throw std::runtime_error("cannot continue " + file.string() + ": it holds " + std::to_string(n) + " rows, the checkpoint needs " +
+                               std::to_string(rows));
+    in.close();
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << kept;
+      out.flush();
+      if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::filesystem::rename(tmp, file);
+    CsvLog log;
+    log.f_ = std::fopen(file.c_str(), "a");
+    if (!log.f_) throw std::runtime_error("cannot append to " + file.string());
+    log.name_ = file.filename().string();
+    return log;
+  }
+  CsvLog(CsvLog&& o) noexcept : f_(o.f_), name_(std::move(o.name_)) { o.f_ = nullptr; }
   CsvLog& operator=(CsvLog&& o) noexcept {
-    if (this != &o) { close(); f_ = o.f_; o.f_ = nullptr; }
+    if (this != &o) { close(); f_ = o.f_; o.f_ = nullptr; name_ = std::move(o.name_); }
     return *this;
   }
   CsvLog(const CsvLog&) = delete;
@@ -35,7 +67,7 @@ class CsvLog {
     std::vfprintf(f_, fmt, args);
     va_end(args);
     std::fputc('\n', f_);
-    std::fflush(f_);
+    check();
   }
   void close() {
     if (f_) std::fclose(f_);
@@ -43,7 +75,13 @@ class CsvLog {
   }
 
  private:
+  // a full disk shows up at the flush: stop the run rather than lose rows silently
+  void check() {
+    if (std::fflush(f_) != 0 || std::ferror(f_))
+      throw std::runtime_error("cannot write " + name_ + ": " + std::strerror(errno));
+  }
   std::FILE* f_ = nullptr;
+  std::string name_;
 };
 
 }  // namespace surfsph::app

@@ -1,5 +1,5 @@
 // surfsph: the command-line program.
-//   surfsph run CASE.toml [--out DIR] [--threads N]
+//   surfsph run CASE.toml [--out DIR] [--threads N] [--set K=V ...] [--restart RUN]
 //   surfsph check CASE.toml
 //   surfsph export gauges RUN --csv [--out DIR]
 //   surfsph render RUN [--what particles|grid] [--field F] [--t T | --from T0 --to T1 | --all] ...
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
@@ -71,29 +72,73 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
   return 0;
 }
 
-int cmd_run(const std::string& file, std::string out, int threads, const std::vector<std::string>& sets) {
+// `surfsph run CASE --restart RUN`: the newest checkpoint of RUN, checked against CASE.
+// Only the end time (and the checkpoint schedule) may change between the two.
+app::Checkpoint checkpoint_to_continue(const cases::CaseConfig& c, const std::string& run_dir) {
+  const std::filesystem::path file = std::filesystem::path(run_dir) / "checkpoint.h5";
+  if (!std::filesystem::exists(file))
+    throw cases::CaseError("--restart " + run_dir + ": no checkpoint.h5 there (the run stopped before its first checkpoint: run it again)");
+  app::Checkpoint ck;
+  try {
+    ck = app::read_checkpoint(file);
+  } catch (const app::CheckpointError& e) {
+    throw cases::CaseError(std::string("--restart ") + run_dir + ": " + e.what());
+  }
+  const auto diff = cases::case_differences(ck.case_toml, c.effective_toml, {"time.t_end", "checkpoint"});
+  if (!diff.empty()) {
+    std::string keys;
+    for (const auto& k : diff) keys += (keys.empty() ? "" : ", ") + k;
+    throw cases::CaseError("--restart " + run_dir + ": the case differs from the one the run was started with in " + keys +
+                           " (only time.t_end and [checkpoint] may change)");
+  }
+  return ck;
+}
+
+int cmd_run(const std::string& file, std::string out, int threads, const std::vector<std::string>& sets, const std::string& restart) {
   cases::CaseConfig c = cases::load_case(file, sets);  // throws before anything is written
+  if (!restart.empty()) {
+    if (!out.empty() && std::filesystem::absolute(out) != std::filesystem::absolute(restart))
+      throw cases::CaseError("--out and --restart name different folders: a continued run writes into its own folder");
+    out = restart;
+  }
   if (out.empty()) out = (std::filesystem::path("runs") / c.name).string();
   if (threads < 0) throw cases::CaseError("--threads: must be >= 0");
-  app::RunOptions opt{out, threads, true, &stop_requested};
+  app::RunOptions opt{out, threads, true, &stop_requested, {}, {}};
+  if (const char* f = std::getenv("SURFSPH_FAULT")) opt.fault = f;
+  if (!restart.empty()) {
+    opt.resume = checkpoint_to_continue(c, restart);
+    if (opt.resume->time >= c.t_end - 1e-12) {
+      std::fprintf(stderr, "[surfsph] %s is already at t = %.6g s >= t_end = %.6g s: nothing to continue (raise it with --set time.t_end=...)\n",
+                   restart.c_str(), opt.resume->time, c.t_end);
+      return 0;
+    }
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  std::fprintf(stderr, "[surfsph] running %s -> %s\n", c.name.c_str(), out.c_str());
+  if (opt.resume)
+    std::fprintf(stderr, "[surfsph] continuing %s in %s from t = %.6g s (step %lld)\n", c.name.c_str(), out.c_str(), opt.resume->time,
+                 static_cast<long long>(opt.resume->steps));
+  else
+    std::fprintf(stderr, "[surfsph] running %s -> %s\n", c.name.c_str(), out.c_str());
   app::CaseRun run(std::move(c), opt);
   const app::RunResult r = run.run();
   std::printf("%s: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",
               r.status.c_str(), static_cast<long long>(r.steps), r.wall_s, r.force_evaluations_per_s(), r.threads, r.mass_drift,
               r.energy_drift, r.lost);
   std::string listing;
-  for (const char* f : {"summary.json", "particles.pvd", "grid.pvd", "gauges.h5", "grid.h5", "diagnostics.csv", "front.csv"})
+  for (const char* f : {"summary.json", "checkpoint.h5", "particles.pvd", "grid.pvd", "gauges.h5", "grid.h5", "diagnostics.csv", "front.csv"})
     if (std::filesystem::exists(std::filesystem::path(out) / f)) listing += (listing.empty() ? "" : ", ") + std::string(f);
   std::printf("outputs in %s (%s)\n", std::filesystem::absolute(out).c_str(), listing.c_str());
+  const std::string again = "surfsph run " + file + " --restart " + out;
   if (r.status == "interrupted") {
-    std::fprintf(stderr, "[surfsph] interrupted at t = %.6g s: outputs so far are kept\n", run.simulation().time());
+    std::fprintf(stderr, "[surfsph] interrupted at t = %.6g s: outputs so far are kept%s\n", run.simulation().time(),
+                 r.checkpoint.empty() ? "" : ("; continue with: " + again).c_str());
     return 130;
   }
   if (!r.completed()) {
     std::fprintf(stderr, "error: %s\n", r.status.c_str());
+    if (!r.checkpoint.empty())
+      std::fprintf(stderr, "[surfsph] the last good state (t = %.6g s) is in %s\n", run.simulation().time(), r.checkpoint.c_str());
     return 1;
   }
   return 0;
@@ -121,6 +166,9 @@ int main(int argc, char** argv) {
   run->add_option("--out,-o", out, "Output folder (default: runs/<case name>)");
   run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   std::vector<std::string> sets;
+  std::string restart;
+  run->add_option("--restart", restart, "Continue the run in this folder from its newest checkpoint (same case; t_end may grow)")
+      ->check(CLI::ExistingDirectory);
   run->add_option("--set", sets, "Override a case key: table.key=value (TOML value; repeatable), e.g. --set time.t_end=1.2");
   CLI::App* check = cli.add_subcommand("check", "Validate a case file and print its size and expected cost");
   check->add_option("case", check_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
@@ -222,6 +270,6 @@ int main(int argc, char** argv) {
     }
     if (*check) return cmd_check(check_file, sets);
     if (*exp_gauges) return cmd_export_gauges(export_run, export_csv, export_out);
-    return cmd_run(run_file, out, threads, sets);
+    return cmd_run(run_file, out, threads, sets, restart);
   });
 }

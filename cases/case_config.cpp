@@ -350,6 +350,35 @@ void apply_override(toml::value& root, const std::string& fname, const std::stri
 }
 }  // namespace
 
+namespace {
+void collect_differences(const toml::value* a, const toml::value* b, const std::string& path,
+                         const std::vector<std::string>& ignore, std::vector<std::string>& out) {
+  for (const std::string& i : ignore)
+    if (path == i) return;
+  if (a && b && a->is_table() && b->is_table()) {
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a->as_table()) keys.insert(k);
+    for (const auto& [k, v] : b->as_table()) keys.insert(k);
+    for (const std::string& k : keys) {
+      const auto& ta = a->as_table();
+      const auto& tb = b->as_table();
+      collect_differences(ta.count(k) ? &ta.at(k) : nullptr, tb.count(k) ? &tb.at(k) : nullptr, path.empty() ? k : path + "." + k,
+                          ignore, out);
+    }
+    return;
+  }
+  if (!a || !b || !(*a == *b)) out.push_back(path.empty() ? "(the whole case)" : path);
+}
+}  // namespace
+
+std::vector<std::string> case_differences(const std::string& a, const std::string& b, const std::vector<std::string>& ignore) {
+  std::istringstream sa(a), sb(b);
+  const toml::value va = toml::parse(sa, "checkpoint"), vb = toml::parse(sb, "case");
+  std::vector<std::string> out;
+  collect_differences(&va, &vb, "", ignore, out);
+  return out;
+}
+
 CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const std::string fname = file.string();
   if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");
@@ -412,6 +441,13 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
   if (g.fluid.empty()) geo.fail("fluid", "at least one [[geometry.fluid]] block is required");
   geo.finish();
 
+  {
+    Section gd = top.table("guard");
+    c.guard.max_lost_fraction = gd.in_range("max_lost_fraction", 0.0, 1.0, 0.01);
+    c.guard.dt_floor = gd.in_range("dt_floor", 1e-12, 0.5, 1e-4);
+    c.guard.max_particles = gd.in_range("max_particles", 1.0, 1e12, 2e7);
+    gd.finish();
+  }
   sph::SolverConfig& s = c.solver;
   {
     Section fl = top.table("fluid");
@@ -440,6 +476,13 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     s.dx = sp.positive("dx");
     const double shortest = std::min(g.tank_length, g.tank_height);
     if (s.dx > shortest / 4) sp.fail("dx", "too coarse for the tank (must be below a quarter of its smallest side)");
+    {
+      // an upper bound on the particle count: the whole tank filled, plus its walls
+      const double n = g.tank_length * g.tank_height / (s.dx * s.dx) + 2 * (g.tank_length + 2 * g.tank_height) / s.dx * 8;
+      if (n > c.guard.max_particles)
+        sp.fail("dx", "up to " + describe(n) + " particles, beyond guard.max_particles = " + describe(c.guard.max_particles) +
+                          " (raise it if the size is meant)");
+    }
     c.dx_over_h = sp.positive("dx_over_h", 0.77);
     const double h_over_dx = 1.0 / c.dx_over_h;
     if (h_over_dx < 0.5 || h_over_dx > 2.5)
@@ -494,6 +537,12 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     c.output.diagnostics_interval = o.in_range("diagnostics_interval", 0.0, c.t_end, c.output_interval);
     if (c.output.diagnostics_interval == 0) c.output.diagnostics_interval = c.output_interval;
     o.finish();
+  }
+  {
+    Section k = top.table("checkpoint");
+    c.checkpoint.interval_steps = k.integer("interval_steps", 0, 1000000000L, 0);
+    c.checkpoint.interval_minutes = k.in_range("interval_minutes", 0.0, 1e6, 10.0);
+    k.finish();
   }
   c.still_water_level = g.fluid.front().z1;
   read_wavemaker(top, c);

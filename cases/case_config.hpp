@@ -55,6 +55,21 @@ struct WavemakerConfig {
   double ramp_periods = 2;  // smooth start over this many periods
 };
 
+// [checkpoint]: when a run saves its whole state (checkpoint.h5 in the run folder) so that
+// `surfsph run CASE --restart RUN` continues it exactly. A checkpoint is also written when
+// the run ends, is interrupted (SIGINT/SIGTERM) or fails.
+struct CheckpointConfig {
+  long interval_steps = 0;       // every this many steps (0: not by steps)
+  double interval_minutes = 10;  // every this many minutes of wall time (0: not by time)
+};
+
+// [guard]: what stops a run as failed (after a last good checkpoint).
+struct GuardConfig {
+  double max_lost_fraction = 0.01;  // fluid particles that left the domain, over all fluid
+  double dt_floor = 1e-4;           // a step below this fraction of the resting one is a blow-up
+  double max_particles = 2e7;       // refuse cases bigger than this (a mistyped dx)
+};
+
 struct CaseConfig {
   std::filesystem::path file;
   std::string name;
@@ -69,6 +84,8 @@ struct CaseConfig {
   OutputConfig output;
   coupling::CouplingConfig coupling;  // grid and gauges
   WavemakerConfig wavemaker;
+  CheckpointConfig checkpoint;
+  GuardConfig guard;
   double still_water_level = 0;        // z of the still free surface (top of the first fluid block)
   std::vector<std::string> overrides;  // --set keys applied over the file
   std::string effective_toml;          // the file with the overrides, as TOML
@@ -77,6 +94,10 @@ struct CaseConfig {
 // `overrides` ("table.key=value", value in TOML syntax, as `surfsph run --set` takes them)
 // replace or add keys before anything is checked, so they are validated like the file's.
 CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// The keys ("table.key") whose values differ between two case texts (TOML), leaving out
+// those under any of `ignore` ("time.t_end", or a whole table: "checkpoint").
+std::vector<std::string> case_differences(const std::string& a, const std::string& b, const std::vector<std::string>& ignore);
 
 // The fields a particle output may hold.
 const std::vector<std::string>& known_particle_fields();

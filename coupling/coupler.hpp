@@ -95,6 +95,8 @@ class GaugeRecorder {
   void record(double t, const std::vector<GaugeSample>& samples);
   void flush() { file_.flush(); }
   void close() { file_.close(); }
+  // continuing a run: the first `rows` samples of the earlier file
+  void replay(const grid::SeriesReader& old, std::size_t rows) { file_.replay(old, rows); }
 
  private:
   grid::SeriesFile file_;
@@ -112,6 +114,8 @@ class GridRecorder {
   void record(double t, const grid::NodeFields& f);
   void flush() { file_.flush(); }
   void close() { file_.close(); }
+  // continuing a run: the first `rows` samples of the earlier file
+  void replay(const grid::SeriesReader& old, std::size_t rows) { file_.replay(old, rows); }
 
  private:
   grid::SeriesFile file_;

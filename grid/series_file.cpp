@@ -218,6 +218,7 @@ struct SeriesFile::Impl {
     DatasetHandle dataset;
     std::vector<hsize_t> dims;  // current extent: dims[0] = rows
     SpaceHandle row_space;      // memory layout of one row
+    Storage storage;
   };
 
   std::filesystem::path file;
@@ -273,19 +274,23 @@ struct SeriesFile::Impl {
     return dcpl;
   }
 
-  void append(int index, hid_t mem_type, const void* row) {
+  // Appends `n` rows (row-major, contiguous) in one write.
+  void append(int index, hid_t mem_type, const void* rows, std::size_t n = 1) {
     Series& s = series_at(index);
     if (!appending) fail(file, "call start_appending() before appending to " + label(s.path));
+    if (n == 0) return;
     const std::string what = "dataset " + label(s.path) + ": append failed (disk full?)";
     std::vector<hsize_t> grown = s.dims;
-    ++grown[0];
+    grown[0] += n;
     check(H5Dset_extent(s.dataset.get(), grown.data()), file, what);
     auto space = checked<SpaceHandle>(H5Dget_space(s.dataset.get()), file, what);
     std::vector<hsize_t> start(grown.size(), 0), count = grown;
     start[0] = s.dims[0];
-    count[0] = 1;
+    count[0] = n;
     check(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), file, what);
-    if (H5Dwrite(s.dataset.get(), mem_type, s.row_space.get(), space.get(), H5P_DEFAULT, row) < 0) {
+    SpaceHandle block;
+    if (n > 1) block = simple_space(count, {}, file);
+    if (H5Dwrite(s.dataset.get(), mem_type, n > 1 ? block.get() : s.row_space.get(), space.get(), H5P_DEFAULT, rows) < 0) {
       H5Dset_extent(s.dataset.get(), s.dims.data());  // best effort: keep the extent at the rows written
       fail(file, what);
     }
@@ -349,7 +354,7 @@ int SeriesFile::add_series(const std::string& path, const std::vector<std::size_
   }
   const auto space = simple_space(dims, max_dims, f.file);
   const auto dcpl = f.chunked_layout(chunk);
-  Impl::Series s{name, f.create_dataset(name, file_type_of(storage), space.get(), dcpl.get()), dims, {}};
+  Impl::Series s{name, f.create_dataset(name, file_type_of(storage), space.get(), dcpl.get()), dims, {}, storage};
   const std::vector<hsize_t> row_dims(dims.begin() + 1, dims.end());  // a scalar row is one value
   s.row_space = simple_space(row_dims.empty() ? std::vector<hsize_t>{1} : row_dims, {}, f.file);
   write_string_attribute(s.dataset.get(), "units", units, f.file, name);
@@ -418,6 +423,27 @@ void SeriesFile::append(int series, const double* row) {
 void SeriesFile::append(int series, const std::uint8_t* row) {
   if (!impl_) throw SeriesFileError("SeriesFile: used after being moved from");
   impl_->append(series, H5T_NATIVE_UINT8, row);
+}
+
+void SeriesFile::replay(const SeriesReader& old, std::size_t rows) {
+  if (!impl_) throw SeriesFileError("SeriesFile: used after being moved from");
+  Impl& f = *impl_;
+  for (std::size_t i = 0; i < f.series.size(); ++i) {
+    const Impl::Series& s = f.series[i];
+    if (!old.has(s.path)) fail(f.file, "cannot continue: the earlier file has no dataset " + label(s.path));
+    SeriesData d = old.read(s.path);
+    const std::size_t row_values = product(std::vector<std::size_t>(s.dims.begin() + 1, s.dims.end()));
+    const std::size_t have = d.shape.empty() ? 0 : d.shape[0];
+    if (have < rows || d.values.size() < rows * row_values)
+      fail(f.file, "cannot continue: the earlier " + label(s.path) + " holds " + std::to_string(have) + " rows, the checkpoint needs " +
+                       std::to_string(rows));
+    if (s.storage == Storage::uint8) {
+      std::vector<std::uint8_t> bytes(d.values.begin(), d.values.begin() + static_cast<std::ptrdiff_t>(rows * row_values));
+      f.append(static_cast<int>(i), H5T_NATIVE_UINT8, bytes.data(), rows);
+    } else {
+      f.append(static_cast<int>(i), H5T_NATIVE_DOUBLE, d.values.data(), rows);
+    }
+  }
 }
 
 void SeriesFile::flush() {

@@ -26,6 +26,8 @@ class SeriesFileError : public std::runtime_error {
 };
 
 // How a dataset is stored on disk (rows are always given as doubles or bytes in memory).
+class SeriesReader;
+
 enum class Storage { float64, float32, uint8 };
 
 class SeriesFile {
@@ -54,6 +56,10 @@ class SeriesFile {
   // Appends one row (as many values as the row shape holds).
   void append(int series, const double* row);
   void append(int series, const std::uint8_t* row);
+  // Continuing a run: appends the first `rows` rows of every series of this file from the
+  // same-named datasets of `old` (an earlier file of the same layout; float32 and uint8
+  // values come back exactly). Throws if `old` lacks a series or holds fewer rows.
+  void replay(const SeriesReader& old, std::size_t rows);
   // Makes every appended row durable for readers and for a crash after this call.
   void flush();
   void close();

@@ -1,6 +1,7 @@
 #include "sph/simulation.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace surfsph::sph {
 
@@ -19,15 +20,38 @@ void Simulation::resort() {
   cells_current_ = false;
 }
 
-void Simulation::step() {
+const StepReport& Simulation::step() {
   if (steps_ > 0 && steps_ % cfg_.resort_period == 0) resort();
+  report_ = StepReport{};
   last_dt_ = integrator_.step(P_, cells_, *scheme_, time_, paddle_ ? &*paddle_ : nullptr);
   time_ += last_dt_;
   ++steps_;
   cells_current_ = false;
   if (cfg_.density == DensityTreatment::shepard && steps_ % cfg_.shepard_period == 0)
     scheme_->shepard_filter(P_, current_cells());
-  mark_lost();
+  check_particles();
+  return report_;
+}
+
+void Simulation::rollback() {
+  const SymplecticIntegrator::State& s = integrator_.state_before();
+  if (s.x.size() != P_.size()) return;  // no step taken yet
+  P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
+  for (const LostParticle& l : report_.lost)
+    for (std::size_t a = 0; a < P_.size(); ++a)
+      if (P_.id[a] == l.id) P_.kind[a] = Kind::fluid;
+  report_.lost.clear();
+  time_ -= last_dt_;
+  --steps_;
+  cells_current_ = false;
+}
+
+void Simulation::restore(Particles particles, double time, std::int64_t steps, double last_dt) {
+  P_ = std::move(particles);
+  time_ = time;
+  steps_ = steps;
+  last_dt_ = last_dt;
+  cells_current_ = false;
 }
 
 void Simulation::damp_velocities(double factor) {
@@ -35,14 +59,29 @@ void Simulation::damp_velocities(double factor) {
     if (P_.kind[a] == Kind::fluid) { P_.u[a] *= factor; P_.w[a] *= factor; }
 }
 
-void Simulation::mark_lost() {
+// Every particle, fluid or wall: a non-finite field is a blow-up (reported, left as is for
+// rollback()); a finite fluid particle outside the box is lost (marked, frozen, reported).
+void Simulation::check_particles() {
   const std::size_t n = P_.size();
+  const SymplecticIntegrator::State& before = integrator_.state_before();
   for (std::size_t a = 0; a < n; ++a) {
-    if (P_.kind[a] != Kind::fluid) continue;
+    if (P_.kind[a] == Kind::lost) continue;
     const double x = P_.x[a], z = P_.z[a];
-    const bool bad = !std::isfinite(x) || !std::isfinite(z) || !std::isfinite(P_.u[a]) || !std::isfinite(P_.w[a]) ||
-                     !std::isfinite(P_.rho[a]) || x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max;
-    if (bad) {
+    const char* field = !std::isfinite(x) ? "x" : !std::isfinite(z) ? "z" : !std::isfinite(P_.u[a]) ? "u"
+                      : !std::isfinite(P_.w[a]) ? "w" : !std::isfinite(P_.rho[a]) ? "rho" : nullptr;
+    if (field) {
+      if (report_.nonfinite++ == 0) {
+        report_.bad_id = P_.id[a];
+        report_.bad_kind = P_.kind[a];
+        report_.bad_field = field;
+        report_.bad_x = a < before.x.size() ? before.x[a] : x;
+        report_.bad_z = a < before.z.size() ? before.z[a] : z;
+      }
+      continue;
+    }
+    if (P_.kind[a] != Kind::fluid) continue;
+    if (x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max) {
+      report_.lost.push_back({P_.id[a], time_, x, z, P_.u[a], P_.w[a]});
       P_.kind[a] = Kind::lost;
       P_.u[a] = P_.w[a] = 0.0;
       cells_current_ = false;

@@ -23,12 +23,36 @@ struct Diagnostics {
   std::size_t fluid = 0, lost = 0;
 };
 
+// A fluid particle that left the domain in a step: marked lost, frozen, counted, never
+// silently dropped.
+struct LostParticle {
+  std::uint32_t id;
+  double t, x, z, u, w;  // where and how fast it was when it left
+};
+
+// What one step found. A non-finite value (NaN, Inf) in any particle field is a blow-up:
+// the step can be undone with rollback() to keep the last good state.
+struct StepReport {
+  std::vector<LostParticle> lost;  // fluid particles that left the box this step
+  std::size_t nonfinite = 0;       // particles with a non-finite field
+  // the first of them: its stable id, kind, field, and its position before the step
+  std::uint32_t bad_id = 0;
+  Kind bad_kind = Kind::fluid;
+  const char* bad_field = "";
+  double bad_x = 0, bad_z = 0;
+};
+
 class Simulation {
  public:
   // `box`: the domain; a fluid particle that leaves it (or turns NaN) is marked lost.
   Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box);
 
-  void step();
+  const StepReport& step();
+  // Undoes the last step (after a blow-up): particles, clock and lost marks as before it.
+  void rollback();
+  // Continuing a run: replaces the state with a checkpoint's, exactly (no re-sorting, so
+  // the next steps are bit-identical to those of the run that wrote it).
+  void restore(Particles particles, double time, std::int64_t steps, double last_dt);
   // The paddle's motion: particles with `moving` set follow it from the clock's t = 0.
   void set_paddle(const PistonMotion& m) { paddle_ = m; }
   // Dynamic relaxation: scales every fluid velocity by `factor` (used while a case settles
@@ -56,7 +80,7 @@ class Simulation {
 
  private:
   void resort();
-  void mark_lost();
+  void check_particles();
 
   SolverConfig cfg_;
   Particles P_;
@@ -71,6 +95,7 @@ class Simulation {
   bool cells_current_ = false;
   std::vector<std::uint8_t> skip_;  // scratch, kept to avoid allocating in the step loop
   std::vector<int> order_;
+  StepReport report_;
 };
 
 }  // namespace surfsph::sph

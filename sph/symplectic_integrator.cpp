@@ -22,7 +22,8 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   }
   const double half = 0.5 * dt;
 
-  x0_ = P.x; z0_ = P.z; u0_ = P.u; w0_ = P.w; rho0_ = P.rho;
+  s0_.x = P.x; s0_.z = P.z; s0_.u = P.u; s0_.w = P.w; s0_.rho = P.rho;
+  const std::vector<double>&x0_ = s0_.x, &z0_ = s0_.z, &u0_ = s0_.u, &w0_ = s0_.w, &rho0_ = s0_.rho;
   const Rates& R = rates_;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

@@ -24,11 +24,16 @@ class SymplecticIntegrator {
   // Returns the step taken.
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t = 0, const PistonMotion* paddle = nullptr);
   const Rates& last_rates() const { return rates_; }
+  // The particle fields at the start of the last step (what a rollback restores).
+  struct State {
+    std::vector<double> x, z, u, w, rho;
+  };
+  const State& state_before() const { return s0_; }
 
  private:
   SolverConfig cfg_;
   Rates rates_;
-  std::vector<double> x0_, z0_, u0_, w0_, rho0_;
+  State s0_;
   std::vector<std::uint8_t> skip_;
 };
 

@@ -20,6 +20,15 @@ void write_atomically(const std::filesystem::path& file, const std::string& text
 
 void PvdCollection::add(double time, const std::string& member) {
   members_.emplace_back(time, member);
+  write();
+}
+
+void PvdCollection::restore(std::vector<std::pair<double, std::string>> members) {
+  members_ = std::move(members);
+  write();
+}
+
+void PvdCollection::write() const {
   std::ostringstream s;
   s.precision(17);
   s << "<?xml version=\"1.0\"?>\n"

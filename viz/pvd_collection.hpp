@@ -13,10 +13,13 @@ class PvdCollection {
  public:
   explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
   void add(double time, const std::string& member_relative_path);
+  // Continuing a run: the collection as it was (rewritten at once).
+  void restore(std::vector<std::pair<double, std::string>> members);
   const std::filesystem::path& file() const { return file_; }
   std::size_t size() const { return members_.size(); }
 
  private:
+  void write() const;
   std::filesystem::path file_;
   std::vector<std::pair<double, std::string>> members_;
 };

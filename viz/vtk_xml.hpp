@@ -6,6 +6,7 @@
 
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkStringArray.h>
@@ -29,10 +30,15 @@ void write_vtk_xml_atomically(const std::filesystem::path& file, vtkDataObject* 
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) {
+  // Write() can return 1 after a failed write (a full disk): the error code tells
+  const int ok = w->Write();
+  const unsigned long code = w->GetErrorCode();
+  if (ok != 1 || code != vtkErrorCode::NoError) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + file.string() + " (disk full or folder not writable?)");
+    throw std::runtime_error("cannot write " + file.string() + ": " +
+                             (code != vtkErrorCode::NoError ? vtkErrorCode::GetStringFromErrorCode(code) : "the writer failed") +
+                             " (disk full or folder not writable?)");
   }
   std::filesystem::rename(tmp, file);
 }

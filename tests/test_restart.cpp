@@ -1,0 +1,302 @@
+// Long runs that never lose work: checkpoints, exact restart, the blow-up and lost-particle
+// guards, and write failures. Every check runs the real program on a small coupled dam
+// break (particles, gauges, grid series and .vti files, diagnostics and front logs) and
+// compares the run folders file by file and bit by bit.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "app/checkpoint.hpp"
+#include "grid/series_file.hpp"
+#include "testing.hpp"
+
+using namespace surfsph;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCase = surfsph::testing::source_path("cases/dambreak_lobovsky.toml").string();
+// 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a multiple of the re-sorting period, 20), a
+// grid series beside the .vti files
+const std::string kSets = " --set sph.dx=0.02 --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01";
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+// Runs surfsph with `args`; `env` is prepended to the command ("SURFSPH_FAULT=... ").
+Result run_surfsph(const std::string& args, const std::string& env = "") {
+  const auto log = fs::temp_directory_path() / "surfsph_restart_output.txt";
+  const std::string cmd = env + "OMP_NUM_THREADS=1 " + std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), s.str()};
+}
+
+// Starts `surfsph run` in the background, waits for its first checkpoint (a new one, where
+// the folder holds one already), then sends `sig` after a further random delay (up to
+// `max_delay_s`). Returns the exit status.
+int run_and_signal(const fs::path& out, const std::string& extra, int sig, std::mt19937& rng, double max_delay_s) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string args = "exec env OMP_NUM_THREADS=1 " + std::string(SURFSPH_BINARY) + " run " + kCase + kSets + extra +
+                             " > /dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", args.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const fs::path ck = out / "checkpoint.h5";
+  std::error_code ec;
+  const auto before = fs::last_write_time(ck, ec);
+  const bool had = !ec;
+  auto written = [&] {
+    std::error_code e;
+    const auto t = fs::last_write_time(ck, e);
+    return !e && (!had || t != before);
+  };
+  int status = 0;
+  for (int i = 0; i < 3000 && !written(); ++i) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::uniform_real_distribution<double>(0.0, max_delay_s)(rng)));
+  kill(pid, sig);
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string read_text(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every dataset of an HDF5 file, by path.
+void collect(const grid::SeriesReader& r, const std::string& group, std::map<std::string, grid::SeriesData>& out) {
+  for (const std::string& m : r.members(group)) {
+    const std::string p = group == "/" ? m : group + "/" + m;
+    bool is_group = false;
+    try {
+      r.members(p);
+      is_group = true;
+    } catch (const grid::SeriesFileError&) {
+    }
+    if (is_group) collect(r, p, out);
+    else out[p] = r.read(p);
+  }
+}
+
+// Two run folders hold the same results: particles at the end, every series, every log,
+// every .vtu/.vti, bit for bit (summary.json and case.toml carry wall times and commands).
+void expect_identical_runs(const fs::path& a, const fs::path& b) {
+  const app::Checkpoint ca = app::read_checkpoint(a / "checkpoint.h5"), cb = app::read_checkpoint(b / "checkpoint.h5");
+  EXPECT_EQ(ca.steps, cb.steps);
+  EXPECT_EQ(ca.time, cb.time);
+  EXPECT_EQ(ca.particles.x, cb.particles.x);
+  EXPECT_EQ(ca.particles.z, cb.particles.z);
+  EXPECT_EQ(ca.particles.u, cb.particles.u);
+  EXPECT_EQ(ca.particles.w, cb.particles.w);
+  EXPECT_EQ(ca.particles.rho, cb.particles.rho);
+  EXPECT_EQ(ca.particles.id, cb.particles.id);
+  for (const char* h5 : {"gauges.h5", "grid.h5"}) {
+    std::map<std::string, grid::SeriesData> da, db;
+    collect(grid::SeriesReader(a / h5), "/", da);
+    collect(grid::SeriesReader(b / h5), "/", db);
+    ASSERT_EQ(da.size(), db.size()) << h5;
+    EXPECT_GT(da.size(), 3u) << h5;
+    for (const auto& [path, d] : da) {
+      ASSERT_TRUE(db.count(path)) << h5 << " " << path;
+      EXPECT_EQ(d.shape, db[path].shape) << h5 << " " << path;
+      const auto& va = d.values;
+      const auto& vb = db[path].values;
+      ASSERT_EQ(va.size(), vb.size()) << h5 << " " << path;
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < va.size(); ++i) differ += !(va[i] == vb[i] || (std::isnan(va[i]) && std::isnan(vb[i])));
+      EXPECT_EQ(differ, 0u) << h5 << " " << path;
+    }
+  }
+  for (const char* f : {"diagnostics.csv", "front.csv", "lost.csv", "particles.pvd", "grid.pvd"})
+    EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+  for (const char* dir : {"particles", "grid"}) {
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(a / dir)) {
+      EXPECT_EQ(read_text(e.path()), read_text(b / dir / e.path().filename())) << e.path();
+      ++files;
+    }
+    EXPECT_EQ(files, int(std::distance(fs::directory_iterator(b / dir), fs::directory_iterator())));
+    EXPECT_GE(files, 12) << dir;
+  }
+}
+
+// The uninterrupted reference, made once.
+const fs::path& reference_run() {
+  static const fs::path out = [] {
+    const fs::path dir = surfsph::testing::scratch_dir("restart_reference") / "run";
+    const Result r = run_surfsph("run " + kCase + kSets + " --out " + dir.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    return dir;
+  }();
+  return out;
+}
+
+}  // namespace
+
+// SIGKILL at random moments (twice, the second time during the continued run), then a
+// restart to the end: bit-identical to the run that was never interrupted.
+TEST(Restart, KilledTwiceAndContinuedIsBitIdentical) {
+  const fs::path& ref = reference_run();
+  std::mt19937 rng(20261212);
+  const fs::path out = surfsph::testing::scratch_dir("restart_killed") / "run";
+  EXPECT_EQ(run_and_signal(out, " --out " + out.string(), SIGKILL, rng, 0.6), 128 + SIGKILL);
+  const double t1 = app::read_checkpoint(out / "checkpoint.h5").time;
+  EXPECT_EQ(run_and_signal(out, " --restart " + out.string(), SIGKILL, rng, 0.4), 128 + SIGKILL);
+  EXPECT_GT(app::read_checkpoint(out / "checkpoint.h5").time, t1);
+  const Result r = run_surfsph("run " + kCase + kSets + " --restart " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("continuing"), std::string::npos) << r.output;
+  expect_identical_runs(ref, out);
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["status"].get<std::string>(), "completed");
+  EXPECT_EQ(j["segments"].get<int>(), 3);
+}
+
+// A kill in the middle of writing a checkpoint leaves the previous one intact, and the run
+// continues from it exactly.
+TEST(Restart, KillDuringCheckpointKeepsThePreviousOne) {
+  const fs::path& ref = reference_run();
+  const fs::path out = surfsph::testing::scratch_dir("restart_kill_in_checkpoint") / "run";
+  const Result k = run_surfsph("run " + kCase + kSets + " --out " + out.string(), "SURFSPH_FAULT=kill-in-checkpoint:4 ");
+  EXPECT_EQ(k.code, 128 + SIGKILL) << k.output;
+  EXPECT_TRUE(fs::exists(out / "checkpoint.h5.tmp"));  // the one being written
+  EXPECT_EQ(app::read_checkpoint(out / "checkpoint.h5").steps, 330);  // the third, every 110 steps
+  const Result r = run_surfsph("run " + kCase + kSets + " --restart " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out / "checkpoint.h5.tmp"));
+  expect_identical_runs(ref, out);
+}
+
+// SIGINT: a checkpoint, exit 130, and the command that continues; continuing with a later
+// t_end extends a shorter run exactly.
+TEST(Restart, InterruptedAndExtendedRunsContinueExactly) {
+  const fs::path& ref = reference_run();
+  std::mt19937 rng(7);
+  const fs::path out = surfsph::testing::scratch_dir("restart_sigint") / "run";
+  EXPECT_EQ(run_and_signal(out, " --out " + out.string(), SIGINT, rng, 0.5), 130);
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["status"].get<std::string>(), "interrupted");
+  EXPECT_EQ(j["steps"].get<long>(), app::read_checkpoint(out / "checkpoint.h5").steps);  // saved where it stopped
+  ASSERT_EQ(run_surfsph("run " + kCase + kSets + " --restart " + out.string()).code, 0);
+  expect_identical_runs(ref, out);
+
+  const fs::path shorter = surfsph::testing::scratch_dir("restart_extended") / "run";
+  ASSERT_EQ(run_surfsph("run " + kCase + kSets + " --set time.t_end=0.17 --out " + shorter.string()).code, 0);
+  const Result again = run_surfsph("run " + kCase + kSets + " --set time.t_end=0.17 --restart " + shorter.string());
+  EXPECT_EQ(again.code, 0);  // nothing left to do
+  EXPECT_NE(again.output.find("nothing to continue"), std::string::npos) << again.output;
+  ASSERT_EQ(run_surfsph("run " + kCase + kSets + " --restart " + shorter.string()).code, 0);
+  expect_identical_runs(ref, shorter);
+}
+
+// A restart that would not continue the same run is bad input, and changes nothing.
+TEST(Restart, RefusesAnotherCaseOrAFolderWithoutCheckpoint) {
+  const fs::path& ref = reference_run();
+  const fs::path out = surfsph::testing::scratch_dir("restart_refused") / "run";
+  fs::copy(ref, out, fs::copy_options::recursive);
+  const std::string before = read_text(out / "diagnostics.csv");
+  const Result changed = run_surfsph("run " + kCase + kSets + " --set sph.alpha=0.05 --set time.t_end=0.4 --restart " + out.string());
+  EXPECT_EQ(changed.code, 2);
+  EXPECT_NE(changed.output.find("sph.alpha"), std::string::npos) << changed.output;
+  EXPECT_EQ(read_text(out / "diagnostics.csv"), before);
+  fs::remove(out / "checkpoint.h5");
+  const Result none = run_surfsph("run " + kCase + kSets + " --set time.t_end=0.4 --restart " + out.string());
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.output.find("no checkpoint"), std::string::npos) << none.output;
+}
+
+// A blow-up (a particle's density set to zero after step 500 turns its neighbours' fields
+// non-finite) stops the run with exit 1, naming the field, step, time, particle and its
+// last finite position; the checkpoint holds the last good state (step 500, all finite).
+TEST(Guard, BlowUpStopsWithWhatWhereWhenAndTheLastGoodState) {
+  const fs::path out = surfsph::testing::scratch_dir("guard_blowup") / "run";
+  const Result r = run_surfsph("run " + kCase + kSets + " --out " + out.string(), "SURFSPH_FAULT=zero-density:500 ");
+  EXPECT_EQ(r.code, 1) << r.output;
+  for (const char* what : {"blow-up", "non-finite in step 501", "t = 0.07", "at particle", "last finite at x = "})
+    EXPECT_NE(r.output.find(what), std::string::npos) << what << "\n" << r.output;
+  const app::Checkpoint c = app::read_checkpoint(out / "checkpoint.h5");
+  EXPECT_EQ(c.steps, 500);
+  std::size_t bad = 0;
+  for (std::size_t a = 0; a < c.particles.size(); ++a)
+    bad += !(std::isfinite(c.particles.x[a]) && std::isfinite(c.particles.u[a]) && std::isfinite(c.particles.w[a]) &&
+             std::isfinite(c.particles.rho[a]));
+  EXPECT_EQ(bad, 0u);
+  nlohmann::json j;
+  std::ifstream(out / "summary.json") >> j;
+  EXPECT_EQ(j["status"].get<std::string>().rfind("failed: blow-up", 0), 0u);
+  // the outputs so far are kept: diagnostics at t = 0, 0.025 and 0.05 s, five particle files
+  const std::string diag = read_text(out / "diagnostics.csv");
+  EXPECT_EQ(std::count(diag.begin(), diag.end(), '\n'), 4) << diag;
+  EXPECT_TRUE(fs::exists(out / "particles" / "particles_00002.vtu"));
+}
+
+// Particles that leave the domain are counted, listed and reported; beyond
+// guard.max_lost_fraction (1 % of 716 fluid particles here) the run stops.
+TEST(Guard, LostParticlesAreCountedListedAndBounded) {
+  const fs::path few = surfsph::testing::scratch_dir("guard_lost_few") / "run";
+  const Result r = run_surfsph("run " + kCase + kSets + " --out " + few.string(), "SURFSPH_FAULT=throw-out:300:3 ");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("left the domain"), std::string::npos) << r.output;
+  nlohmann::json j;
+  std::ifstream(few / "summary.json") >> j;
+  EXPECT_EQ(j["particles_lost"].get<int>(), 3);
+  std::ifstream lost(few / "lost.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(lost, line)) ++rows;
+  EXPECT_EQ(rows, 3);
+
+  const fs::path many = surfsph::testing::scratch_dir("guard_lost_many") / "run";
+  const Result m = run_surfsph("run " + kCase + kSets + " --out " + many.string(), "SURFSPH_FAULT=throw-out:300:20 ");
+  EXPECT_EQ(m.code, 1) << m.output;
+  EXPECT_NE(m.output.find("guard.max_lost_fraction"), std::string::npos) << m.output;
+}
+
+// An output that cannot be written mid-run (a full disk: the 4th particle file goes to
+// /dev/full) stops the run with the reason and a checkpoint; once there is room the run
+// continues from it. An output folder that cannot be made is refused before anything runs.
+TEST(Guard, WriteFailuresStopCleanly) {
+  const fs::path out = surfsph::testing::scratch_dir("guard_full_disk") / "run";
+  fs::create_directories(out / "particles");
+  fs::create_symlink("/dev/full", out / "particles" / "particles_00003.vtu.tmp");
+  const Result r = run_surfsph("run " + kCase + kSets + " --out " + out.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("particles_00003.vtu: No space left on device"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::is_symlink(out / "particles" / "particles_00003.vtu"));
+  const app::Checkpoint c = app::read_checkpoint(out / "checkpoint.h5");
+  EXPECT_EQ(c.progress.output_index, 3);
+  const Result again = run_surfsph("run " + kCase + kSets + " --restart " + out.string());
+  EXPECT_EQ(again.code, 0) << again.output;
+  EXPECT_TRUE(fs::exists(out / "particles" / "particles_00003.vtu"));
+
+  const fs::path file = surfsph::testing::scratch_dir("guard_not_a_folder") / "plain_file";
+  std::ofstream(file) << "x";
+  const Result bad = run_surfsph("run " + kCase + kSets + " --out " + (file / "run").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("cannot be created"), std::string::npos) << bad.output;
+}
