@@ -44,9 +44,13 @@ void project_with(const Kernel& K, double complete, Interior interior, const Par
   const std::size_t n_nodes = g.nodes();
   out.state.assign(n_nodes, grid::NodeState::dry);
   out.kernel_sum = Eigen::ArrayXd::Zero(static_cast<Eigen::Index>(n_nodes));
-  std::vector<Eigen::ArrayXd*> dst;
+  // every field first, then the pointers: add() may grow out.fields and move its members
   for (const ParticleField& f : fields) {
     if (f.values.size() != src.x.size()) throw std::invalid_argument("projector: field '" + f.name + "' has the wrong size");
+    out.add(f.name, f.units);
+  }
+  std::vector<Eigen::ArrayXd*> dst;
+  for (const ParticleField& f : fields) {
     grid::NodeField& nf = out.add(f.name, f.units);
     nf.values.setConstant(std::nan(""));
     dst.push_back(&nf.values);
