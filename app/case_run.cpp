@@ -73,6 +73,7 @@ CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), 
   if (f.empty()) return;
   long long a = 0, b = 0;
   if (std::sscanf(f.c_str(), "kill-in-checkpoint:%lld", &a) == 1) fault_.kill_in_checkpoint = int(a);
+  else if (std::sscanf(f.c_str(), "kill-in-output:%lld", &a) == 1) fault_.kill_in_output = int(a);
   else if (std::sscanf(f.c_str(), "zero-density:%lld", &a) == 1) fault_.zero_density_step = a;
   else if (std::sscanf(f.c_str(), "throw-out:%lld:%lld", &a, &b) == 2) { fault_.throw_out_step = a; fault_.throw_out_count = int(b); }
   else throw cases::CaseError("SURFSPH_FAULT='" + f + "': not a known fault");
@@ -231,6 +232,8 @@ void CaseRun::write_output() {
     std::filesystem::create_directories(opt_.out_dir / "particles");
     viz::write_particles_vtu(opt_.out_dir / "particles" / name, sim_->particles(), sim_->eos(), sim_->time(),
                              {cfg_.output.particle_fields, vort ? &vorticity_ : nullptr, cfg_.solver.dx});
+    // the tests' "kill-in-output": the .vtu written, the .pvd not yet
+    if (progress_.output_index == fault_.kill_in_output) std::raise(SIGKILL);
     pvd_->add(sim_->time(), std::string("particles/") + name);
   }
   progress_.particle_pvd_t.push_back(sim_->time());
@@ -402,7 +405,8 @@ void CaseRun::write_checkpoint(double segment_wall_s) {
 
 void CaseRun::report_progress(double wall_s, bool final) {
   if (!opt_.progress) return;
-  const double t = sim_->time(), frac = std::min(1.0, t / cfg_.t_end);
+  // the fraction done in this segment (a continued run started at segment_t0_)
+  const double t = sim_->time(), frac = std::min(1.0, (t - segment_t0_) / std::max(1e-300, cfg_.t_end - segment_t0_));
   const double eta = frac > 0 ? wall_s * (1 - frac) / frac : 0;
   if (isatty(fileno(stderr))) {
     std::fprintf(stderr, "\r  t = %8.4f / %.4f s  step %9lld  dt = %.2e s  wall %7.1f s  ETA %7.1f s ", t, cfg_.t_end,
@@ -428,6 +432,7 @@ RunResult CaseRun::run() {
 
   const double t0 = now_s();
   last_checkpoint_wall_ = t0;
+  segment_t0_ = sim_->time();
   output_wall_ = 0;
   double last_progress = 0;
   const cases::CheckpointConfig& ck = cfg_.checkpoint;

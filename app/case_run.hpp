@@ -29,7 +29,8 @@ struct RunOptions {
   // Continue from this checkpoint of the run in out_dir (`surfsph run --restart`).
   std::optional<Checkpoint> resume;
   // Fault injection for the tests (SURFSPH_FAULT): "kill-in-checkpoint:K" (SIGKILL in the
-  // middle of this process's K-th checkpoint), "zero-density:S" (one fluid particle's density
+  // middle of this process's K-th checkpoint), "kill-in-output:K" (SIGKILL after particle
+  // file K is written, before the .pvd lists it), "zero-density:S" (one fluid particle's density
   // set to 0 after step S: a blow-up), "throw-out:S:N" (N fluid particles moved out of the
   // domain after step S).
   std::string fault;
@@ -91,7 +92,7 @@ class CaseRun {
 
  private:
   struct Fault {
-    int kill_in_checkpoint = 0;
+    int kill_in_checkpoint = 0, kill_in_output = -1;
     std::int64_t zero_density_step = -1, throw_out_step = -1;
     int throw_out_count = 0;
   };
@@ -126,6 +127,7 @@ class CaseRun {
   int checkpoints_written_ = 0;
   double last_checkpoint_wall_ = 0;
   std::int64_t last_checkpoint_step_ = -1;
+  double segment_t0_ = 0;
   // the Eulerian side (absent when the case has neither grid nor gauges)
   std::optional<coupling::Coupler> coupler_;
   std::optional<coupling::GaugeRecorder> gauge_rec_;

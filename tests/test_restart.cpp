@@ -177,8 +177,8 @@ TEST(Restart, KilledTwiceAndContinuedIsBitIdentical) {
 }
 
 // A kill in the middle of writing a checkpoint leaves the previous one intact, and the run
-// continues from it exactly.
-TEST(Restart, KillDuringCheckpointKeepsThePreviousOne) {
+// continues from it exactly; so does a kill between writing a particle file and listing it.
+TEST(Restart, KillsDuringOutputLoseNothing) {
   const fs::path& ref = reference_run();
   const fs::path out = surfsph::testing::scratch_dir("restart_kill_in_checkpoint") / "run";
   const Result k = run_surfsph("run " + kCase + kSets + " --out " + out.string(), "SURFSPH_FAULT=kill-in-checkpoint:4 ");
@@ -189,6 +189,14 @@ TEST(Restart, KillDuringCheckpointKeepsThePreviousOne) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_FALSE(fs::exists(out / "checkpoint.h5.tmp"));
   expect_identical_runs(ref, out);
+
+  const fs::path mid = surfsph::testing::scratch_dir("restart_kill_in_output") / "run";
+  const Result k2 = run_surfsph("run " + kCase + kSets + " --out " + mid.string(), "SURFSPH_FAULT=kill-in-output:7 ");
+  EXPECT_EQ(k2.code, 128 + SIGKILL) << k2.output;
+  EXPECT_TRUE(fs::exists(mid / "particles" / "particles_00007.vtu"));
+  EXPECT_EQ(read_text(mid / "particles.pvd").find("particles_00007"), std::string::npos);
+  ASSERT_EQ(run_surfsph("run " + kCase + kSets + " --restart " + mid.string()).code, 0);
+  expect_identical_runs(ref, mid);
 }
 
 // SIGINT: a checkpoint, exit 130, and the command that continues; continuing with a later
