@@ -5,6 +5,7 @@
 //   surfsph render RUN [--what particles|grid] [--field F] [--t T | --from T0 --to T1 | --all] ...
 //   surfsph plot gauges RUN [--gauges LIST] [--quantity eta|U]
 //   surfsph waves RUN [--warmup N] [--period T] [--out DIR]
+//   surfsph turbulence RUN [--warmup N] [--periods N] [--gauges LIST] [--bins B] [--band F0,F1] [--out DIR]
 //   surfsph plot table FILE.csv --x COL --y LIST [--log-x] [--log-y] [--slopes LIST] [--vertical]
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "app/export_gauges.hpp"
 #include "app/plot_command.hpp"
 #include "app/render_command.hpp"
+#include "app/turbulence_command.hpp"
 #include "app/waves_command.hpp"
 #include "cases/case_config.hpp"
 #include "sph/piston_wavemaker.hpp"
@@ -129,7 +131,9 @@ int cmd_run(const std::string& file, std::string out, int threads, const std::ve
   for (const char* f : {"summary.json", "checkpoint.h5", "particles.pvd", "grid.pvd", "gauges.h5", "grid.h5", "diagnostics.csv", "front.csv"})
     if (std::filesystem::exists(std::filesystem::path(out) / f)) listing += (listing.empty() ? "" : ", ") + std::string(f);
   std::printf("outputs in %s (%s)\n", std::filesystem::absolute(out).c_str(), listing.c_str());
-  const std::string again = "surfsph run " + file + " --restart " + out;
+  std::string again = "surfsph run " + file;
+  for (const std::string& o : sets) again += " --set " + o;
+  again += " --restart " + out;
   if (r.status == "interrupted") {
     std::fprintf(stderr, "[surfsph] interrupted at t = %.6g s: outputs so far are kept%s\n", run.simulation().time(),
                  r.checkpoint.empty() ? "" : ("; continue with: " + again).c_str());
@@ -231,7 +235,33 @@ int main(int argc, char** argv) {
   wav->add_option("--warmup", wr.warmup_periods, "Periods left out at the start (plus each gauge's travel time)")->check(CLI::NonNegativeNumber)->capture_default_str();
   wav->add_option("--period", wr_period, "Wave period, s (default: the case's wavemaker)");
   wav->add_option("--out,-o", wr_out, "Folder (default: RUN/waves)");
+  app::TurbulenceRequest tr;
+  std::string tr_run, tr_out;
+  double tr_period = NAN;
+  std::vector<double> tr_band;
+  CLI::App* tur = cli.add_subcommand("turbulence", "Ensemble statistics at the gauges (u_ens, TKE, Reynolds stresses, profiles, fluxes, spectra): CSV, JSON");
+  tur->add_option("run", tr_run, "Run folder (gauges.h5 with u and w, case.toml)")->required()->check(CLI::ExistingDirectory);
+  tur->add_option("--warmup", tr.warmup_periods, "Periods left out at the start (plus each gauge's travel time)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  tur->add_option("--periods", tr.periods, "Periods averaged (0: all after the warm-up)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  tur->add_option("--period", tr_period, "Wave period, s (default: the case's wavemaker)");
+  tur->add_option("--gauges", tr.gauges, "Gauges (comma-separated; default: all)")->delimiter(',');
+  tur->add_option("--bins", tr.ensemble.blocks_per_period, "Blocks per period")->capture_default_str();
+  tur->add_option("--factor", tr.ensemble.transverse_factor, "Transverse factor of the 2-D TKE")->check(CLI::Range(1.0, 2.0))->capture_default_str();
+  tur->add_option("--segment", tr.segment, "Welch segment length, blocks")->check(CLI::Range(8, 1 << 20))->capture_default_str();
+  tur->add_option("--band", tr_band, "Slope-fit band F_LO,F_HI in Hz (default 1,8)")->delimiter(',')->expected(2);
+  tur->add_option("--out,-o", tr_out, "Folder (default: RUN/turbulence)");
   return app::run_command_line(cli, argc, argv, [&] {
+    if (*tur) {
+      tr.run = tr_run;
+      tr.out = tr_out;
+      if (!std::isnan(tr_period)) tr.period = tr_period;
+      if (tr_band.size() == 2) tr.f_lo = tr_band[0], tr.f_hi = tr_band[1];
+      const app::TurbulenceReport rep = app::turbulence_command(tr);
+      std::printf("%s", rep.summary.c_str());
+      for (const auto& n : rep.notes) std::fprintf(stderr, "[surfsph] %s\n", n.c_str());
+      for (const auto& f : rep.files) std::printf("%s\n", f.c_str());
+      return 0;
+    }
     if (*wav) {
       wr.run = wr_run;
       wr.out = wr_out;

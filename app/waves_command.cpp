@@ -50,7 +50,6 @@ std::vector<double> minus(std::vector<double> v, double level) {
 
 }  // namespace
 
-namespace {
 // Time for linear waves of this period to travel from the paddle (x = 0) to x at the group
 // velocity c_g = (w/k) (1 + 2kd / sinh 2kd) / 2 of the local still depth (0 past the shoreline).
 double travel_time(const cases::CaseConfig& c, double period, double x) {
@@ -66,7 +65,19 @@ double travel_time(const cases::CaseConfig& c, double period, double x) {
   }
   return t;
 }
-}  // namespace
+
+std::pair<double, std::string> wave_period(const cases::CaseConfig& c, std::optional<double> given, const std::filesystem::path& case_file) {
+  if (given) {
+    if (!(*given > 0) || !std::isfinite(*given)) throw cases::CaseError("--period: must be > 0 s");
+    return {*given, "--period"};
+  }
+  if (c.wavemaker.enabled && c.wavemaker.period > 0) return {c.wavemaker.period, "case wavemaker"};
+  throw cases::CaseError(case_file.string() + ": the case has no [wavemaker] period; give the wave period with --period");
+}
+
+double statistics_start(const cases::CaseConfig& c, double period, double warmup_periods, double x) {
+  return period * std::ceil((warmup_periods * period + travel_time(c, period, x)) / period - 1e-9);
+}
 
 WavesReport waves_command(const WavesRequest& request) {
   const std::filesystem::path& run = request.run;
@@ -78,18 +89,7 @@ WavesReport waves_command(const WavesRequest& request) {
   const cases::CaseConfig c = cases::load_case(case_file);
 
   WavesReport report;
-  double period = 0;
-  std::string period_source;
-  if (request.period) {
-    if (!(*request.period > 0) || !std::isfinite(*request.period)) throw cases::CaseError("--period: must be > 0 s");
-    period = *request.period;
-    period_source = "--period";
-  } else if (c.wavemaker.enabled && c.wavemaker.period > 0) {
-    period = c.wavemaker.period;
-    period_source = "case wavemaker";
-  } else {
-    throw cases::CaseError(case_file.string() + ": the case has no [wavemaker] period; give the wave period with --period");
-  }
+  const auto [period, period_source] = wave_period(c, request.period, case_file);
   const double t_start = request.warmup_periods * period, swl = c.still_water_level, g = c.solver.g > 0 ? c.solver.g : 9.81;
   report.period_s = period;
   report.t_start_s = t_start;
@@ -122,7 +122,7 @@ WavesReport waves_command(const WavesRequest& request) {
     // reach this gauge at the linear group velocity over the bed (the first full waves
     // arrive no earlier),
     // rounded up to whole periods, so the mean (set-up) and rms cover whole waves
-    const double t0 = period * std::ceil((t_start + travel_time(c, period, gw.x_m)) / period - 1e-9);
+    const double t0 = statistics_start(c, period, request.warmup_periods, gw.x_m);
     gw.t_start_s = t0;
     try {
       s = analysis::zero_upcrossing(t, eta, t0);

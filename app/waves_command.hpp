@@ -16,7 +16,10 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "cases/case_config.hpp"
 
 namespace surfsph::app {
 
@@ -52,6 +55,15 @@ struct WavesReport {
   std::string summary;                       // the per-gauge table, for stdout (files not listed)
   std::vector<std::string> notes;            // for stderr (e.g. the PNG skipped without a display)
 };
+
+// Time for linear waves of this period to travel from the paddle (x = 0) to x at the group
+// velocity of the local still depth.
+double travel_time(const cases::CaseConfig& c, double period, double x);
+// The wave period: `given` (--period) or the case's wavemaker's, with where it came from.
+std::pair<double, std::string> wave_period(const cases::CaseConfig& c, std::optional<double> given, const std::filesystem::path& case_file);
+// Where a gauge's statistics start: the warm-up plus the travel time to x, rounded up to
+// whole periods (so means and rms cover whole waves).
+double statistics_start(const cases::CaseConfig& c, double period, double warmup_periods, double x);
 
 // Throws cases::CaseError for bad input (RUN without gauges.h5 or case.toml, no period from
 // the case or the request, a bad warm-up); a malformed gauges.h5 throws grid::SeriesFileError.
