@@ -5,6 +5,7 @@
 //   surfsph render RUN [--what particles|grid] [--field F] [--t T | --from T0 --to T1 | --all] ...
 //   surfsph plot gauges RUN [--gauges LIST] [--quantity eta|U]
 //   surfsph waves RUN [--warmup N] [--period T] [--out DIR]
+//   surfsph scales CASE.toml [--zones X_MID,X_INNER]
 //   surfsph turbulence RUN [--warmup N] [--periods N] [--gauges LIST] [--bins B] [--band F0,F1] [--out DIR]
 //   surfsph plot table FILE.csv --x COL --y LIST [--log-x] [--log-y] [--slopes LIST] [--vertical]
 // Exit codes: 0 success, 2 bad input (case file, options), 1 failure during a run.
@@ -22,6 +23,7 @@
 #include "app/export_gauges.hpp"
 #include "app/plot_command.hpp"
 #include "app/render_command.hpp"
+#include "app/scales_command.hpp"
 #include "app/turbulence_command.hpp"
 #include "app/waves_command.hpp"
 #include "cases/case_config.hpp"
@@ -250,7 +252,21 @@ int main(int argc, char** argv) {
   tur->add_option("--segment", tr.segment, "Welch segment length, blocks")->check(CLI::Range(8, 1 << 20))->capture_default_str();
   tur->add_option("--band", tr_band, "Slope-fit band F_LO,F_HI in Hz (default 1,8)")->delimiter(',')->expected(2);
   tur->add_option("--out,-o", tr_out, "Folder (default: RUN/turbulence)");
+  app::ScalesRequest sr;
+  std::string sr_case;
+  std::vector<double> sr_zones;
+  CLI::App* scl = cli.add_subcommand("scales", "Turbulence length scales at the gauges (SPEC §4) and the dx that resolves them, with its cost");
+  scl->add_option("case", sr_case, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  scl->add_option("--set", sr.sets, "Override a case key: table.key=value (repeatable)");
+  scl->add_option("--zones", sr_zones, "Where the mid and the inner surf zone start, X_MID,X_INNER in m (default SF05's 6.0,6.5)")->delimiter(',')->expected(2);
+  scl->add_option("--rate", sr.rate, "Force evaluations per second for the cost")->check(CLI::PositiveNumber)->capture_default_str();
   return app::run_command_line(cli, argc, argv, [&] {
+    if (*scl) {
+      sr.case_file = sr_case;
+      if (sr_zones.size() == 2) sr.x_mid = sr_zones[0], sr.x_inner = sr_zones[1];
+      std::printf("%s", app::scales_command(sr).summary.c_str());
+      return 0;
+    }
     if (*tur) {
       tr.run = tr_run;
       tr.out = tr_out;

@@ -9,6 +9,7 @@
 #include "analysis/ensemble.hpp"
 #include "analysis/phase_accumulator.hpp"
 #include "analysis/spectrum.hpp"
+#include "app/scales_command.hpp"
 #include "grid/series_file.hpp"
 #include "testing.hpp"
 
@@ -178,4 +179,35 @@ TEST(Flux, ZeroForOscillationExactForUniformCurrent) {
   EXPECT_DOUBLE_EQ(h.wet_fraction[nodes - 1], 0.5);
   EXPECT_DOUBLE_EQ(h.u_mean_wet[nodes - 1], 0.25);
   EXPECT_NEAR(h.flux, 0.25 * (nodes - 0.5) * dz, 1e-15);
+}
+
+// The length scales at G8, G10 (incipient breaking, C = 0.04), G21 and G23 (inner surf
+// zone, C = 0.18) of the SF05 case, against values worked by hand from SPEC §1 and §4:
+// d = 0.34 - (x - 1.904)/20, lambda0 = C d, z_cr - z_b = C d / 0.4, l = 6 lambda0.
+TEST(Scales, SF05GaugesAgainstHandValues) {
+  surfsph::app::ScalesRequest rq;
+  rq.case_file = surfsph::testing::source_path("cases/sf05.toml");
+  const auto r = surfsph::app::scales_command(rq);
+  struct Hand { const char* gauge; double d, C, lambda0, z_cr, l; bool resolved; double dx; };
+  const Hand hand[] = {
+      {"G8", 0.1582, 0.04, 6.328e-3, 15.82e-3, 37.97e-3, false, 0.006},
+      {"G10", 0.14835, 0.04, 5.934e-3, 14.835e-3, 35.60e-3, false, 0.005},
+      {"G21", 0.0954, 0.18, 17.172e-3, 42.93e-3, 103.03e-3, true, 0.015},
+      {"G23", 0.0752, 0.18, 13.536e-3, 33.84e-3, 81.22e-3, true, 0.010},
+  };
+  for (const Hand& h : hand) {
+    const surfsph::app::GaugeScales* s = nullptr;
+    for (const auto& g : r.gauges)
+      if (g.gauge == h.gauge) s = &g;
+    ASSERT_NE(s, nullptr) << h.gauge;
+    EXPECT_NEAR(s->d_m, h.d, 1e-9) << h.gauge;
+    EXPECT_DOUBLE_EQ(s->c_lambda, h.C) << h.gauge;
+    EXPECT_NEAR(s->lambda0_m, h.lambda0, 2e-6) << h.gauge;
+    EXPECT_NEAR(s->z_cr_above_bed_m, h.z_cr, 5e-6) << h.gauge;
+    EXPECT_NEAR(s->l_upper_m, h.l, 2e-5) << h.gauge;
+    EXPECT_NEAR(s->l_ei_m, h.lambda0 / 6, 1e-6) << h.gauge;
+    EXPECT_EQ(s->resolved, h.resolved) << h.gauge;  // the case's dx is 10 mm
+    EXPECT_DOUBLE_EQ(s->dx_needed_m, h.dx) << h.gauge;
+    EXPECT_GT(s->particles, 0) << h.gauge;
+  }
 }
