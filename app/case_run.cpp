@@ -90,12 +90,15 @@ void CaseRun::set_up() {
   if (cc.grid.enabled || !cc.gauges.gauges.empty()) {
     const cases::Geometry geo = cfg_.geometry;
     coupler_.emplace(cc, cfg_.solver, [geo](double x) { return geo.bed_z(x); }, geo.tank_length);
+    const cases::TurbulenceConfig& tc = cfg_.turbulence;
+    if (tc.grid) phase_.emplace(coupler_->grid_spec().nodes(), tc.bins, tc.period, tc.start);
   }
   if (opt_.resume) {
     Checkpoint& c = *opt_.resume;
     sim_->restore(std::move(c.particles), c.time, c.steps, c.last_dt);
     progress_ = c.progress;
     ++progress_.segments;
+    if (phase_) phase_->restore(progress_.phase_sums, std::size_t(progress_.phase_samples));
     if (!opt_.out_dir.empty()) resume_outputs(progress_);
     opt_.resume.reset();
   } else {
@@ -256,8 +259,16 @@ void CaseRun::sample_coupling(bool final) {
   }
   const bool h5 = cc.grid.enabled && cc.grid.interval > 0 && t >= next_grid_ - eps;
   const bool vti = cc.grid.enabled && cc.grid.vti_interval > 0 && t >= next_vti_ - eps;
-  if (h5 || vti) {
+  const cases::TurbulenceConfig& tc = cfg_.turbulence;
+  const bool phase = phase_ && t >= tc.start + progress_.phase_samples * tc.period / tc.bins - eps;
+  if (h5 || vti || phase) {
     const grid::NodeFields& f = coupler_->sample_grid(*sim_);
+    if (phase) {
+      const double ta = now_s();
+      phase_->add(t, f.at("u").values.data(), f.at("w").values.data(), f.at("vorticity").values.data());
+      ++progress_.phase_samples;
+      accumulate_wall_ += now_s() - ta;
+    }
     const double t0 = now_s();
     if (h5) {
       if (grid_rec_) grid_rec_->record(t, f);
@@ -394,6 +405,7 @@ void CaseRun::write_checkpoint(double segment_wall_s) {
   c.progress = progress_;
   c.progress.wall_s += segment_wall_s;
   c.progress.output_wall_s += output_wall_;
+  if (phase_) c.progress.phase_sums = phase_->sums();
   if (coupler_) c.progress.coupling_wall_s += coupler_->wall_s();
   ++checkpoints_written_;
   std::function<void()> midway;
@@ -506,7 +518,10 @@ RunResult CaseRun::run() {
   r.front = progress_.front;
   r.diagnostics = progress_.diagnostics;
   if (r.completed() && r.end.fluid == 0) r.status = "failed: every fluid particle left the domain";
+  r.accumulate_wall_s = accumulate_wall_;
+  r.phase_samples = progress_.phase_samples;
   try {
+    if (phase_ && !opt_.out_dir.empty()) write_turbulence_fields();
     diag_log_.close();
     front_log_.close();
     lost_log_.close();
@@ -518,6 +533,47 @@ RunResult CaseRun::run() {
     if (r.completed()) r.status = std::string("failed: ") + e.what();
   }
   return r;
+}
+
+// turbulence.pvd over one period (one .vti per phase bin, at the bin's phase time) and
+// turbulence/mean.vti (period means), from the online sums so far.
+void CaseRun::write_turbulence_fields() {
+  const cases::TurbulenceConfig& tc = cfg_.turbulence;
+  analysis::EnsembleOptions opt;
+  opt.blocks_per_period = tc.bins;
+  opt.transverse_factor = tc.transverse_factor;
+  opt.rho = cfg_.solver.rho0;
+  const grid::GridSpec& spec = coupler_->grid_spec();
+  const std::filesystem::path dir = opt_.out_dir / "turbulence";
+  std::filesystem::create_directories(dir);
+  auto write = [&](int bin, const std::filesystem::path& file, double time) {
+    const analysis::PhaseAccumulator::Fields a = phase_->fields(bin, opt);
+    grid::NodeFields f;
+    f.spec = spec;
+    f.state.assign(spec.nodes(), grid::NodeState::dry);
+    for (std::size_t n = 0; n < spec.nodes(); ++n)
+      if (a.count[n] > 0) f.state[n] = grid::NodeState::interior;
+    f.kernel_sum = Eigen::ArrayXd::Zero(Eigen::Index(spec.nodes()));
+    const std::pair<const char*, const std::vector<double>*> fields[] = {
+        {"vorticity_ens", &a.omega_ens}, {"k_ens", &a.k},          {"tau_nx", &a.tau_nx}, {"tau_nz", &a.tau_nz},
+        {"tau_ss", &a.tau_ss},           {"u_ens", &a.u_ens},      {"w_ens", &a.w_ens},   {"samples", &a.count}};
+    const char* units[] = {"1/s", "m^2/s^2", "Pa", "Pa", "Pa", "m/s", "m/s", "1"};
+    int i = 0;
+    for (const auto& [name, v] : fields)
+      f.add(name, units[i++]).values = Eigen::Map<const Eigen::ArrayXd>(v->data(), Eigen::Index(v->size()));
+    viz::write_grid_vti(file, f, time);
+  };
+  viz::PvdCollection pvd(opt_.out_dir / "turbulence.pvd");
+  std::vector<std::pair<double, std::string>> members;
+  for (int k = 0; k < tc.bins; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "phase_%03d.vti", k);
+    const double t = (k + 0.5) * tc.period / tc.bins;
+    write(k, dir / name, t);
+    members.emplace_back(t, std::string("turbulence/") + name);
+  }
+  pvd.restore(members);
+  write(-1, dir / "mean.vti", 0.0);
 }
 
 void CaseRun::write_summary(const RunResult& r) const {
@@ -551,6 +607,14 @@ void CaseRun::write_summary(const RunResult& r) const {
                      {"fraction_of_solver", r.coupling_fraction()},
                      {"grid_samples", r.grid_samples},
                      {"gauge_samples", r.gauge_samples}};
+    if (phase_)
+      j["turbulence"] = {{"pvd", "turbulence.pvd"},
+                         {"mean", "turbulence/mean.vti"},
+                         {"samples", r.phase_samples},
+                         {"accumulate_wall_s", r.accumulate_wall_s},
+                         {"bins", cfg_.turbulence.bins},
+                         {"period_s", cfg_.turbulence.period},
+                         {"start_s", cfg_.turbulence.start}};
     if (gauge_rec_) j["gauges_file"] = "gauges.h5";
     if (grid_rec_) j["grid_file"] = "grid.h5";
     if (grid_pvd_) j["grid_pvd"] = "grid.pvd";

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "analysis/phase_accumulator.hpp"
 #include "analysis/series.hpp"
 #include "app/checkpoint.hpp"
 #include "app/csv_log.hpp"
@@ -63,6 +64,8 @@ struct RunResult {
   analysis::Series front;  // t, max x of the fluid (if the case records it)
   std::vector<DiagnosticsRow> diagnostics;  // every diagnostics_interval
   double coupling_wall_s = 0;  // projecting onto the grid and gauges
+  double accumulate_wall_s = 0;  // adding grid samples to the phase statistics ([turbulence] grid)
+  std::int64_t phase_samples = 0;
   double output_wall_s = 0;    // writing files
   std::int64_t grid_samples = 0, gauge_samples = 0;
   // projection time over the solver's own time (wall minus projection and writing)
@@ -110,6 +113,7 @@ class CaseRun {
   std::string check_guards(const sph::StepReport& rep);
   void inject_faults();
   void write_checkpoint(double segment_wall_s);
+  void write_turbulence_fields();
   void write_summary(const RunResult& r) const;
 
   cases::CaseConfig cfg_;
@@ -134,6 +138,9 @@ class CaseRun {
   std::optional<coupling::GridRecorder> grid_rec_;
   std::optional<viz::PvdCollection> grid_pvd_;
   double next_gauge_ = 0, next_grid_ = 0, next_vti_ = 0, last_flush_wall_ = 0, output_wall_ = 0;
+  // [turbulence] grid: the online phase statistics and when the next grid sample is due
+  std::optional<analysis::PhaseAccumulator> phase_;
+  double next_phase_ = 0, accumulate_wall_ = 0;
 };
 
 }  // namespace surfsph::app

@@ -75,7 +75,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
         {"output_index", r.output_index}, {"vti_index", r.vti_index}, {"gauge_samples", double(r.gauge_samples)},
         {"grid_samples", double(r.grid_samples)}, {"settle_steps", double(r.settle_steps)}, {"lost_rows", double(r.lost_rows)},
         {"outside_max", double(r.outside_max)}, {"wall_s", r.wall_s}, {"coupling_wall_s", r.coupling_wall_s},
-        {"output_wall_s", r.output_wall_s}, {"segments", r.segments}};
+        {"output_wall_s", r.output_wall_s}, {"segments", r.segments}, {"phase_samples", double(r.phase_samples)}};
     for (const auto& [name, v] : counters) f.set_attribute("run", name, v);
     f.add_array("run/particle_pvd_t", {r.particle_pvd_t.size()}, r.particle_pvd_t, "s");
     f.add_array("run/grid_pvd_t", {r.grid_pvd_t.size()}, r.grid_pvd_t, "s");
@@ -92,6 +92,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     std::vector<double> start;
     put(r.start, start);
     f.add_array("run/start", {start.size()}, start, "diagnostics at t = 0");
+    f.add_array("run/phase_sums", {r.phase_sums.size()}, r.phase_sums, "phase bins x nodes x (n, u, w, uu, ww, uw, omega)");
     f.close();
     sync_file(tmp);
   } catch (const grid::SeriesFileError& e) {
@@ -142,6 +143,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     r.coupling_wall_s = counter("coupling_wall_s");
     r.output_wall_s = counter("output_wall_s");
     r.segments = static_cast<int>(counter("segments"));
+    r.phase_samples = static_cast<std::int64_t>(counter("phase_samples"));
+    r.phase_sums = f.read("run/phase_sums").values;
     r.particle_pvd_t = f.read("run/particle_pvd_t").values;
     r.grid_pvd_t = f.read("run/grid_pvd_t").values;
     const auto front = f.read("run/front").values;

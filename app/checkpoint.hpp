@@ -48,6 +48,9 @@ struct RunProgress {
   analysis::Series front;
   std::vector<DiagnosticsRow> diagnostics;
   sph::Diagnostics start;
+  // the online grid statistics ([turbulence] grid): samples taken and the raw sums
+  std::int64_t phase_samples = 0;
+  std::vector<double> phase_sums;
 };
 
 struct Checkpoint {

@@ -70,6 +70,16 @@ struct GuardConfig {
   double max_particles = 2e7;       // refuse cases bigger than this (a mistyped dx)
 };
 
+// [turbulence]: ensemble statistics at every grid node, accumulated while the run goes
+// (analysis/phase_accumulator.hpp); written at the end as one .vti per phase bin.
+struct TurbulenceConfig {
+  bool grid = false;               // accumulate (needs [grid] with u, w and vorticity)
+  double period = 0;               // s (resolved: the wavemaker's by default)
+  double start = 0;                // s (resolved: 2 periods by default)
+  int bins = 121;                  // phase bins per period (the grid is sampled every period / bins)
+  double transverse_factor = 1.4;  // k = f (<u'^2> + <w'^2>) / 2
+};
+
 struct CaseConfig {
   std::filesystem::path file;
   std::string name;
@@ -86,6 +96,7 @@ struct CaseConfig {
   WavemakerConfig wavemaker;
   CheckpointConfig checkpoint;
   GuardConfig guard;
+  TurbulenceConfig turbulence;
   double still_water_level = 0;        // z of the still free surface (top of the first fluid block)
   std::vector<std::string> overrides;  // --set keys applied over the file
   std::string effective_toml;          // the file with the overrides, as TOML

@@ -28,9 +28,12 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kCase = surfsph::testing::source_path("cases/dambreak_lobovsky.toml").string();
-// 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a multiple of the re-sorting period, 20), a
-// grid series beside the .vti files
-const std::string kSets = " --set sph.dx=0.02 --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01";
+// 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a
+// multiple of the re-sorting period, 20), a grid series beside the .vti files, and the online
+// phase statistics of the grid over a nominal 0.05 s period (their sums go into checkpoints)
+const std::string kSets =
+    " --set sph.dx=0.02 --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
+    " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1";
 
 struct Result {
   int code;
@@ -130,16 +133,16 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
       EXPECT_EQ(differ, 0u) << h5 << " " << path;
     }
   }
-  for (const char* f : {"diagnostics.csv", "front.csv", "lost.csv", "particles.pvd", "grid.pvd"})
+  for (const char* f : {"diagnostics.csv", "front.csv", "lost.csv", "particles.pvd", "grid.pvd", "turbulence.pvd"})
     EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
-  for (const char* dir : {"particles", "grid"}) {
+  for (const char* dir : {"particles", "grid", "turbulence"}) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(a / dir)) {
       EXPECT_EQ(read_text(e.path()), read_text(b / dir / e.path().filename())) << e.path();
       ++files;
     }
     EXPECT_EQ(files, int(std::distance(fs::directory_iterator(b / dir), fs::directory_iterator())));
-    EXPECT_GE(files, 12) << dir;
+    EXPECT_GE(files, 11) << dir;  // 13 particle and grid files; 10 phase bins and the mean
   }
 }
 
