@@ -215,8 +215,14 @@ void CaseRun::settle() {
   if (cfg_.settle <= 0) return;
   // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
   if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
-  while (sim_->time() < cfg_.settle && !(opt_.stop && *opt_.stop)) {
-    sim_->step();
+  while (sim_->time() < cfg_.settle) {
+    // a stop or a blow-up before the clock starts leaves nothing to continue: no checkpoint
+    if (opt_.stop && *opt_.stop) { settle_failure_ = "interrupted"; return; }
+    const sph::StepReport& rep = sim_->step();
+    if (rep.nonfinite > 0) {
+      settle_failure_ = "failed: while settling: " + check_guards(rep);
+      return;
+    }
     sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
   }
   progress_.settle_steps = sim_->steps();
@@ -448,7 +454,12 @@ RunResult CaseRun::run() {
   output_wall_ = 0;
   double last_progress = 0;
   const cases::CheckpointConfig& ck = cfg_.checkpoint;
+  if (!settle_failure_.empty()) {
+    r.status = settle_failure_;
+    last_checkpoint_step_ = sim_->steps();  // keep the (unsettled) state out of any checkpoint
+  }
   try {
+    if (!settle_failure_.empty()) throw SettleStopped{};
     if (fresh) {  // the t = 0 outputs (a continued run has them already)
       write_output();
       if (cfg_.output.front_interval > 0) record_front();
@@ -475,6 +486,7 @@ RunResult CaseRun::run() {
         write_checkpoint(wall);
       if (wall - last_progress > 0.5) { report_progress(wall, false); last_progress = wall; }
     }
+  } catch (const SettleStopped&) {
   } catch (const std::exception& e) {  // an output failed (full disk, folder gone): stop, keep what can be kept
     r.status = std::string("failed: ") + e.what();
   }
@@ -493,7 +505,7 @@ RunResult CaseRun::run() {
       if (r.completed()) r.status = std::string("failed: ") + e.what();
     }
   }
-  if (last_checkpoint_step_ >= 0) r.checkpoint = (opt_.out_dir / "checkpoint.h5").string();
+  if (last_checkpoint_step_ >= 0 && settle_failure_.empty()) r.checkpoint = (opt_.out_dir / "checkpoint.h5").string();
   r.wall_s = progress_.wall_s + segment_wall;
   r.output_wall_s = progress_.output_wall_s + output_wall_;
   r.coupling_wall_s = progress_.coupling_wall_s + (coupler_ ? coupler_->wall_s() : 0.0);

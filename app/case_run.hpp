@@ -132,6 +132,8 @@ class CaseRun {
   double last_checkpoint_wall_ = 0;
   std::int64_t last_checkpoint_step_ = -1;
   double segment_t0_ = 0;
+  std::string settle_failure_;  // "interrupted" or "failed: ..." before the clock started
+  struct SettleStopped {};
   // the Eulerian side (absent when the case has neither grid nor gauges)
   std::optional<coupling::Coupler> coupler_;
   std::optional<coupling::GaugeRecorder> gauge_rec_;

@@ -143,8 +143,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     r.coupling_wall_s = counter("coupling_wall_s");
     r.output_wall_s = counter("output_wall_s");
     r.segments = static_cast<int>(counter("segments"));
-    r.phase_samples = static_cast<std::int64_t>(counter("phase_samples"));
-    r.phase_sums = f.read("run/phase_sums").values;
+    if (f.has("run/phase_sums")) {  // absent from checkpoints written before the online grid statistics
+      r.phase_samples = static_cast<std::int64_t>(counter("phase_samples"));
+      r.phase_sums = f.read("run/phase_sums").values;
+    }
     r.particle_pvd_t = f.read("run/particle_pvd_t").values;
     r.grid_pvd_t = f.read("run/grid_pvd_t").values;
     const auto front = f.read("run/front").values;

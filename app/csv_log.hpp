@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "viz/pvd_collection.hpp"
+
 namespace surfsph::app {
 
 class CsvLog {
@@ -35,14 +37,7 @@ class CsvLog {
       throw std::runtime_error("cannot continue " + file.string() + ": it holds " + std::to_string(n) + " rows, the checkpoint needs " +
                                std::to_string(rows));
     in.close();
-    const std::filesystem::path tmp = file.string() + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      out << kept;
-      out.flush();
-      if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    }
-    std::filesystem::rename(tmp, file);
+    viz::write_atomically(file, kept);
     CsvLog log;
     log.f_ = std::fopen(file.c_str(), "a");
     if (!log.f_) throw std::runtime_error("cannot append to " + file.string());

@@ -73,6 +73,19 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
   }
   if (!cc.gauges.gauges.empty())
     std::printf("  gauges         %zu, every %.4g s, columns up to z = %.4g m\n", cc.gauges.gauges.size(), cc.gauges.interval, cc.gauges.z_top);
+  if (c.turbulence.grid) {
+    const grid::GridSpec g = grid::GridSpec::covering(cc.grid.x_min, cc.grid.x_max, cc.grid.z_min, cc.grid.z_max, cc.grid.spacing);
+    std::printf("  turbulence     phase statistics on the grid: T = %.4g s, %d bins (a grid sample every %.4g s) from t = %.4g s, "
+                "%.3g MB of sums\n", c.turbulence.period, c.turbulence.bins, c.turbulence.period / c.turbulence.bins, c.turbulence.start,
+                double(g.nodes()) * c.turbulence.bins * 56 / 1e6);
+  }
+  std::string when;
+  char part[64];
+  if (c.checkpoint.interval_minutes > 0) std::snprintf(part, sizeof part, "every %.4g min", c.checkpoint.interval_minutes), when += part;
+  if (c.checkpoint.interval_steps > 0)
+    std::snprintf(part, sizeof part, "%severy %ld steps", when.empty() ? "" : " and ", c.checkpoint.interval_steps), when += part;
+  std::printf("  checkpoints    %s%sat the end; guards: lost fluid > %.3g, dt < %.3g of the resting step\n", when.c_str(),
+              when.empty() ? "" : " and ", c.guard.max_lost_fraction, c.guard.dt_floor);
   return 0;
 }
 
