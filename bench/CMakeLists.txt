@@ -1,7 +1,15 @@
 # bench: `surfsph-bench`, the performance and validation benchmarks (dam break against
-# Lobovsky et al. 2014, cost of the optional terms, still tank, cost of the coupling). Writes no files.
-add_executable(surfsph-bench bench_main.cpp common.cpp dambreak.cpp terms.cpp still_tank.cpp coupling.cpp)
-target_link_libraries(surfsph-bench PRIVATE surfsph_app CLI11::CLI11)
+# Lobovsky et al. 2014, cost of the optional terms, still tank, cost of the coupling, the
+# case-file fuzzer). Writes no files (the fuzzer: scratch files in the temporary folder).
+# surfsph_fuzz: the mutator and verdicts of the fuzzer, shared with tests/test_fuzz.
+add_library(surfsph_fuzz STATIC case_fuzz.cpp)
+target_link_libraries(surfsph_fuzz PUBLIC surfsph_app)
+
+add_executable(surfsph-bench bench_main.cpp common.cpp dambreak.cpp terms.cpp still_tank.cpp coupling.cpp fuzz.cpp)
+target_link_libraries(surfsph-bench PRIVATE surfsph_app surfsph_fuzz CLI11::CLI11)
 # The default case and reference files are found relative to the source tree as well as
-# the current directory, so the program runs from any build folder.
-target_compile_definitions(surfsph-bench PRIVATE SURFSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# the current directory, so the program runs from any build folder; the fuzzer runs the
+# surfsph program beside it.
+target_compile_definitions(surfsph-bench PRIVATE SURFSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SURFSPH_BINARY="$<TARGET_FILE:surfsph>")
+add_dependencies(surfsph-bench surfsph)

@@ -1,6 +1,6 @@
 #pragma once
 // bench/: the `surfsph-bench` subcommands and what they share. Every subcommand prints a
-// report to stdout and writes no files.
+// report to stdout and writes no files (fuzz: scratch files in the temporary folder only).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -76,5 +76,15 @@ struct CouplingOptions {
   int threads = 2;
 };
 int coupling(const CouplingOptions& o);
+
+struct FuzzOptions {
+  long count = 10000;              // in-process mutations
+  unsigned long long seed = 1;
+  std::vector<std::string> cases;  // empty: every cases/*.toml
+  int cli = 50;                    // mutations run through the surfsph program
+  double cli_t_end = 0.001;        // simulated time of those runs, s
+  long show = -1, show_cli = -1;   // >= 0: print that one input and its verdict only
+};
+int fuzz(const FuzzOptions& o);
 
 }  // namespace surfsph::bench

@@ -1,8 +1,10 @@
-// surfsph-bench: benchmarks and validation reports. Writes no files; prints tables.
+// surfsph-bench: benchmarks and validation reports. Writes no files (fuzz: scratch files in the
+// temporary folder, removed at the end); prints tables.
 //   surfsph-bench dambreak   [--case FILE] [--dx LIST] [--threads LIST] [--t-end T] [--max-evals N] [--quick]
 //   surfsph-bench terms      [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench still-tank [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench coupling   [--case FILE] [--dx DX] [--t-end T] [--interval S] [--fields LIST] [--threads N]
+//   surfsph-bench fuzz       [--count N] [--seed S] [--cases LIST] [--cli K] [--show I | --show-cli I]
 // Exit codes: 0 done (verdicts are printed, not returned), 2 bad input, 1 failure in a run.
 #include <cstdio>
 #include <exception>
@@ -56,6 +58,17 @@ void add_coupling(CLI::App& cli, bench::CouplingOptions& o) {
   sc->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber)->capture_default_str();
 }
 
+void add_fuzz(CLI::App& cli, bench::FuzzOptions& o) {
+  CLI::App* sc = cli.add_subcommand("fuzz", "The case-file reader against random mutations of the shipped cases (issue 8)");
+  sc->add_option("--count", o.count, "In-process mutations")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sc->add_option("--seed", o.seed, "Seed (input I of seed S is the same in every run)")->capture_default_str();
+  sc->add_option("--cases", o.cases, "Case files to mutate (comma-separated; default: every cases/*.toml)")->delimiter(',');
+  sc->add_option("--cli", o.cli, "Mutations run through the surfsph program")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sc->add_option("--cli-t-end", o.cli_t_end, "Simulated time of those runs, s")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--show", o.show, "Print in-process input I and its verdict only")->check(CLI::NonNegativeNumber);
+  sc->add_option("--show-cli", o.show_cli, "Print program input I and its verdict only")->check(CLI::NonNegativeNumber);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,10 +82,13 @@ int main(int argc, char** argv) {
   add_still_tank(cli, still);
   bench::CouplingOptions coupling;
   add_coupling(cli, coupling);
+  bench::FuzzOptions fuzz;
+  add_fuzz(cli, fuzz);
   return app::run_command_line(cli, argc, argv, [&] {
     if (*cli.get_subcommand("dambreak")) return bench::dambreak(dambreak);
     if (*cli.get_subcommand("terms")) return bench::terms(terms);
     if (*cli.get_subcommand("coupling")) return bench::coupling(coupling);
+    if (*cli.get_subcommand("fuzz")) return bench::fuzz(fuzz);
     return bench::still_tank(still);
   });
 }

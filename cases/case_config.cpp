@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <numbers>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <toml.hpp>
@@ -201,6 +204,13 @@ std::array<double, 2> range_key(Section& s, const std::string& key, std::array<d
   return {v[0], v[1]};
 }
 
+// At most a million outputs of each kind up to t_end: a mistyped interval (1e-300) would
+// write a file or a row at every step.
+void check_output_count(const Section& s, const std::string& key, double interval, double t_end) {
+  if (interval > 0 && t_end / interval > 1e6)
+    s.fail(key, "gives " + describe(std::floor(t_end / interval)) + " outputs up to t_end (at most 1e6)");
+}
+
 std::vector<std::string> field_list(Section& s, const std::string& key, const std::vector<std::string>& def,
                                     bool gauge, bool c_viscosity_sps) {
   const std::vector<std::string> v = s.strings(key, def);
@@ -231,9 +241,14 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   const double d_default = c.still_water_level - c.geometry.bed_z(0.0);
   if (!(d_default > 0)) s.fail("depth", "the water at the paddle (x = 0) must be above the bed");
   w.depth = s.positive("depth", d_default);
+  if (w.depth > c.geometry.tank_height) s.fail("depth", "exceeds the tank height " + describe(c.geometry.tank_height) + " m");
   const bool has_h = s.has("height"), has_s = s.has("stroke");
   if (has_h == has_s) s.fail(has_h ? "stroke" : "height", "give either height or stroke (the other is derived)");
+  // sph::wavenumber() throws for g = 0: a case error first
+  if (!(c.solver.g > 0)) s.fail("period", "a wavemaker needs gravity > 0 (fluid.gravity)");
   const double m1 = sph::piston_transfer(sph::wavenumber(w.period, w.depth, c.solver.g) * w.depth);
+  if (!(m1 > 0) || !std::isfinite(m1))
+    s.fail("period", "no finite piston transfer function for T = " + describe(w.period) + " s, d = " + describe(w.depth) + " m");
   if (has_h) {
     w.height = s.positive("height");
     w.stroke = w.height / m1;
@@ -260,8 +275,11 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   w.ramp_periods = s.in_range("ramp_periods", 0.0, 100.0, 2.0);
   if (w.stroke > 0.5 * c.geometry.tank_length) s.fail("stroke", "exceeds half the tank length");
   s.finish();
-  if (c.solver.g <= 0) s.fail("period", "a wavemaker needs gravity > 0");
   c.geometry.paddle_reach = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods).max_excursion();
+  // Madsen's term grows as 1/sinh^3 kd: forced on for long waves it moves the paddle metres
+  if (!(c.geometry.paddle_reach <= 0.5 * c.geometry.tank_length))
+    s.fail("second_order", "the paddle would move " + describe(c.geometry.paddle_reach) + " m, more than half the tank length (Ursell number " +
+                               describe(w.ursell) + ": use \"auto\")");
 }
 
 // [coupling], [grid] and [gauges]: the Eulerian outputs (coupling/coupler.hpp).
@@ -290,6 +308,8 @@ void read_coupling(Section& top, CaseConfig& c) {
     gr.interval = s.in_range("interval", 0.0, c.t_end, 0.0);
     gr.vti_interval = s.in_range("vti_interval", 0.0, c.t_end, c.output_interval);
     if (gr.interval == 0 && gr.vti_interval == 0) s.fail("interval", "grid.interval and grid.vti_interval are both 0: the grid would never be written");
+    check_output_count(s, "interval", gr.interval, c.t_end);
+    check_output_count(s, "vti_interval", gr.vti_interval, c.t_end);
     s.finish();
   }
   {
@@ -297,10 +317,15 @@ void read_coupling(Section& top, CaseConfig& c) {
     coupling::GaugesConfig& ga = cc.gauges;
     ga.interval = s.in_range("interval", 0.0, c.t_end, std::min(0.01, c.t_end));
     if (s.has("points") && !(ga.interval > 0)) s.fail("interval", "must be > 0");
+    if (s.has("points")) check_output_count(s, "interval", ga.interval, c.t_end);
     ga.z_top = s.in_range("z_top", g.bed_min(), g.tank_height, g.tank_height);
     ga.fields = field_list(s, "fields", ga.fields, true, c.solver.viscosity == sph::ViscosityType::laminar_sps);
     std::set<std::string> names;
-    for (Section& p : s.tables("points")) {
+    std::vector<Section> points = s.tables("points");
+    // every gauge is a column sampled (and a set of series written) at every interval: 3000
+    // gauges already take seconds a sample at 40k particles; a list this long is a mistake
+    if (points.size() > 1000) s.fail("points", std::to_string(points.size()) + " gauges (at most 1000)");
+    for (Section& p : points) {
       coupling::GaugeSpec gs;
       gs.name = p.string("name", "");
       if (gs.name.empty() || gs.name.find_first_of("/. ") != std::string::npos)
@@ -318,6 +343,84 @@ void read_coupling(Section& top, CaseConfig& c) {
 }  // namespace
 
 namespace {
+// toml11 parses nesting by recursion, dotted keys in worse than quadratic time and each
+// line in time quadratic in its length: 1e5 nested brackets overflow the stack (a crash), a
+// key of 3000 dotted parts or a 300 kB line takes seconds and longer ones hang. No case
+// needs more than a few of either, so a case file's shape is checked first; returns "" or
+// "line N: why".
+std::string toml_shape_problem(const std::string& text) {
+  constexpr std::size_t max_depth = 32, max_line = 4096;
+  constexpr int max_key_parts = 32;
+  for (std::size_t begin = 0, n = 1; begin < text.size(); ++n) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    if (end - begin > max_line)
+      return "line " + std::to_string(n) + ": not a valid case file: " + std::to_string(end - begin) +
+             " characters long (at most 4096: break long arrays over several lines)";
+    begin = end + 1;
+  }
+  std::vector<char> open;  // '[' arrays and '{' inline tables
+  long line = 1;
+  char prev = '\n';        // the last significant character (a string counts as '"')
+  bool in_key = false, in_header = false;
+  int key_parts = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '\n') {
+      ++line;
+      prev = '\n';
+      in_header = in_key = false;
+      continue;
+    }
+    if (ch == ' ' || ch == '\t' || ch == '\r') continue;
+    if (ch == '#') {  // a comment, to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    const bool line_start = prev == '\n' && open.empty();
+    if (line_start && ch == '[') {  // a table header: its dots count, its brackets do not nest
+      in_header = true;
+      key_parts = 1;
+      while (i + 1 < text.size() && text[i + 1] == '[') ++i;
+      prev = '[';
+      continue;
+    }
+    if (line_start || (!open.empty() && open.back() == '{' && (prev == '{' || prev == ','))) {
+      in_key = true;  // a key begins: at the top level, or in an inline table
+      key_parts = 1;
+    }
+    if (ch == '"' || ch == '\'') {  // a string (or a quoted key), skipped
+      const std::string close(text.compare(i, 3, std::string(3, ch)) == 0 ? 3 : 1, ch);
+      std::size_t j = i + close.size();
+      while (j < text.size() && text.compare(j, close.size(), close) != 0) {
+        if (ch == '"' && text[j] == '\\') {  // an escape (basic strings only)
+          if (++j < text.size() && text[j] == '\n') ++line;
+        } else if (text[j] == '\n' && close.size() == 1) break;  // unterminated: toml11 says so
+        else if (text[j] == '\n') ++line;
+        ++j;
+      }
+      i = std::min(j + close.size(), text.size()) - 1;
+      prev = '"';
+      continue;
+    }
+    prev = ch;
+    if (in_header || in_key) {
+      if (ch == '.' && ++key_parts > max_key_parts) return "line " + std::to_string(line) + ": not a valid case file: a dotted key of more than 32 parts";
+      if (ch == ']') in_header = false;
+      if (ch == '=') in_key = false;
+      continue;
+    }
+    if (ch == '[' || ch == '{') {
+      open.push_back(ch);
+      if (open.size() > max_depth) return "line " + std::to_string(line) + ": not a valid case file: arrays or inline tables nested more than 32 deep";
+    } else if ((ch == ']' || ch == '}') && !open.empty()) {
+      open.pop_back();
+    }
+  }
+  return "";
+}
+}  // namespace
+
+namespace {
 // Applies "table.key=value" (value in TOML syntax) to the parsed file, creating tables.
 void apply_override(toml::value& root, const std::string& fname, const std::string& o) {
   const auto eq = o.find('=');
@@ -325,6 +428,8 @@ void apply_override(toml::value& root, const std::string& fname, const std::stri
   if (path.empty() || path.find_first_of(" []\"") != std::string::npos)
     throw CaseError(fname + ": --set '" + o + "': must be table.key=value (e.g. time.t_end=1.2)");
   toml::value v;
+  if (const std::string why = toml_shape_problem("v = " + o.substr(eq + 1)); !why.empty())
+    throw CaseError(fname + ": --set '" + o.substr(0, std::min<std::size_t>(o.size(), 80)) + "': " + why.substr(why.find(": ") + 2));
   try {
     std::istringstream snippet("v = " + o.substr(eq + 1));
     v = toml::parse(snippet, "--set " + path).as_table().at("v");
@@ -337,7 +442,13 @@ void apply_override(toml::value& root, const std::string& fname, const std::stri
     const auto dot = path.find('.', start);
     const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (key.empty()) throw CaseError(fname + ": --set '" + o + "': empty key");
-    if (!at->is_table()) throw CaseError(fname + ": --set '" + o + "': '" + path.substr(0, start - 1) + "' is not a table");
+    if (!at->is_table()) {  // the file's value in the way: where it is, and what it is
+      const auto loc = at->location();
+      std::ostringstream type;
+      type << at->type();
+      throw CaseError(fname + ": " + (loc.line() > 0 ? "line " + std::to_string(loc.line()) + ": " : "") + "key '" +
+                      path.substr(0, start - 1) + "': must be a table for --set '" + o + "', not " + type.str());
+    }
     if (dot == std::string::npos) {
       at->as_table()[key] = v;
       return;
@@ -382,11 +493,32 @@ std::vector<std::string> case_differences(const std::string& a, const std::strin
 CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const std::string fname = file.string();
   if (!std::filesystem::exists(file)) throw CaseError(fname + ": no such file");
+  if (std::filesystem::is_directory(file)) throw CaseError(fname + ": a folder, not a case file");
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  // a case is a few kB; parsing a MiB of long lines already takes seconds. The line where
+  // the file passes the limit is named, as every rejection names a line or key.
+  if (constexpr std::size_t max_size = std::size_t(1) << 20; text.size() > max_size)
+    throw CaseError(fname + ": line " + std::to_string(1 + std::count(text.begin(), text.begin() + max_size, '\n')) +
+                    ": not a valid case file: it passes 1 MiB there (" + std::to_string(text.size() >> 10) + " KiB in all; a case is a few kB)");
+  if (const std::string why = toml_shape_problem(text); !why.empty()) throw CaseError(fname + ": " + why);
   toml::value root;
   try {
-    root = toml::parse(fname);
+    std::istringstream in(text);
+    root = toml::parse(in, fname);
   } catch (const std::exception& e) {
-    throw CaseError(fname + ": not a valid TOML file:\n" + e.what());
+    // toml11 quotes the offending line (" 12 | text"): its number goes up front, as in
+    // every other message
+    const std::string what = e.what();
+    std::smatch m;
+    static const std::regex quoted(R"((?:^|\n) *([0-9]+) \| )");
+    const std::string line = std::regex_search(what, m, quoted) ? "line " + m[1].str() + ": " : "";
+    throw CaseError(fname + ": " + line + "not a valid TOML file:\n" + what);
   }
   for (const std::string& o : overrides) apply_override(root, fname, o);
   CaseConfig c;
@@ -403,7 +535,11 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     Section s = top.table("case");
     c.name = s.string("name", file.stem().string());
     c.description = s.string("description", "");
-    if (c.name.empty() || c.name.find('/') != std::string::npos) s.fail("name", "must be a non-empty name without '/'");
+    // the default output folder is runs/<name>: "." or ".." would put the run's files in
+    // runs/ or the current folder, control characters in a folder name help nobody
+    const bool control = std::any_of(c.name.begin(), c.name.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; });
+    if (c.name.empty() || c.name.find('/') != std::string::npos || c.name == "." || c.name == ".." || control)
+      s.fail("name", "must be a non-empty name without '/' or control characters, not \".\" or \"..\"");
     s.finish();
   }
 
@@ -418,16 +554,19 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
       g.bed.push_back({xz[0], xz[1]});
     }
     if (g.bed.size() < 2) geo.fail("bed", "needs at least two points");
+    // build_scene() measures every fluid particle's distance to each bed segment
+    if (g.bed.size() > 10000) geo.fail("bed", std::to_string(g.bed.size()) + " points (at most 10000)");
     if (std::abs(g.bed.front()[0]) > 1e-12 || std::abs(g.bed.back()[0] - g.tank_length) > 1e-9)
       geo.fail("bed", "must run from x = 0 to x = tank_length");
     for (std::size_t i = 1; i < g.bed.size(); ++i)
       if (!(g.bed[i][0] > g.bed[i - 1][0])) geo.fail("bed", "x must increase from point to point");
     for (const auto& p : g.bed)
-      if (p[1] < -1e-12 || p[1] >= g.tank_height) geo.fail("bed", "z must lie in [0, tank_height)");
+      if (!(p[1] >= -1e-12 && p[1] < g.tank_height)) geo.fail("bed", "z must lie in [0, tank_height)");  // NaN too
   } else {
     g.bed = {{0.0, 0.0}, {g.tank_length, 0.0}};
   }
-  for (Section& f : geo.tables("fluid")) {
+  std::vector<Section> blocks = geo.tables("fluid");  // kept: checked against sph.dx below
+  for (Section& f : blocks) {
     const auto x = f.numbers("x", 2), z = f.numbers("z", 2);
     FluidBlock b{x[0], x[1], z[0], z[1]};
     if (!(b.x1 > b.x0)) f.fail("x", "must be [x_min, x_max] with x_max > x_min");
@@ -451,7 +590,9 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
   sph::SolverConfig& s = c.solver;
   {
     Section fl = top.table("fluid");
-    s.rho0 = fl.positive("rho0", 1000.0);
+    // bounded so that the Tait stiffness rho0 c0^2 / gamma and the pressure terms p / rho^2
+    // stay finite (rho0 = 1e308 gives NaN particles)
+    s.rho0 = fl.in_range("rho0", 0.1, 1e5, 1000.0);
     s.nu = fl.in_range("nu", 0.0, 1e-2, 1e-6);
     s.gamma = fl.in_range("gamma", 1.0, 10.0, 7.0);
     s.g = fl.in_range("gravity", 0.0, 100.0, 9.81);
@@ -468,6 +609,8 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
       if (s.g <= 0) fl.fail("c0_coefficient", "needs gravity > 0; give c0 instead");
       s.c0 = coef * std::sqrt(s.g * depth);
     }
+    // far beyond water's real 1480 m/s: a typo (c0_depth = 1e308 gives c0 = inf and a zero step)
+    if (!(s.c0 <= 1e4)) fl.fail(has_c0 ? "c0" : fl.has("c0_depth") ? "c0_depth" : "c0_coefficient", "gives c0 = " + describe(s.c0) + " m/s (at most 1e4)");
     fl.finish();
   }
   {
@@ -482,12 +625,24 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
       if (n > c.guard.max_particles)
         sp.fail("dx", "up to " + describe(n) + " particles, beyond guard.max_particles = " + describe(c.guard.max_particles) +
                           " (raise it if the size is meant)");
+      // overlapping blocks are each walked in full (the first one's particles win)
+      double sites = 0;
+      for (const auto& b : g.fluid) sites += ((b.x1 - b.x0) / s.dx + 1) * ((b.z1 - b.z0) / s.dx + 1);
+      if (sites > c.guard.max_particles)
+        geo.fail("fluid", "the blocks span " + describe(sites) + " lattice sites at sph.dx = " + describe(s.dx) +
+                              " (overlaps counted), beyond guard.max_particles = " + describe(c.guard.max_particles));
     }
     c.dx_over_h = sp.positive("dx_over_h", 0.77);
     const double h_over_dx = 1.0 / c.dx_over_h;
     if (h_over_dx < 0.5 || h_over_dx > 2.5)
       sp.fail("dx_over_h", "h/dx = " + describe(h_over_dx) + " is outside 0.5-2.5 (dx_over_h must be in [0.4, 2])");
     s.h = s.dx / c.dx_over_h;
+    // a block narrower or thinner than dx holds no particle (build_scene's lattice)
+    for (std::size_t i = 0; i < g.fluid.size(); ++i) {
+      const FluidBlock& b = g.fluid[i];
+      if (std::floor((b.x1 - b.x0) / s.dx + 1e-9) < 1) blocks[i].fail("x", "narrower than sph.dx = " + describe(s.dx) + ": the block holds no particle");
+      if (std::floor((b.z1 - b.z0) / s.dx + 1e-9) < 1) blocks[i].fail("z", "thinner than sph.dx = " + describe(s.dx) + ": the block holds no particle");
+    }
     const std::string visc = sp.choice("viscosity", {"artificial", "laminar", "laminar+sps"}, "artificial");
     s.viscosity = visc == "laminar" ? sph::ViscosityType::laminar
                 : visc == "laminar+sps" ? sph::ViscosityType::laminar_sps : sph::ViscosityType::artificial;
@@ -524,6 +679,20 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     c.settle_damping_time = t.positive("settle_damping_time", 0.01);
     if (s.fixed_dt > 0 && s.fixed_dt > 0.5 * s.h / s.c0)
       t.fail("fixed_dt", "exceeds half the acoustic limit h/c0 = " + describe(s.h / s.c0) + " s: the run would blow up");
+    {
+      // The step at rest as app::estimate_dt() takes it. A fixed step below guard.dt_floor
+      // of the adaptive one is what the guard calls a blow-up, and no run that would never
+      // end passes (t_end = 1e308, fixed_dt = 1e-300).
+      const double dt_g = s.g > 0 ? std::sqrt(s.h / s.g) : 1e30, dt_rest = s.cfl * std::min(dt_g, s.h / s.c0);
+      if (s.fixed_dt > 0 && s.fixed_dt < c.guard.dt_floor * dt_rest)
+        t.fail("fixed_dt", "below guard.dt_floor = " + describe(c.guard.dt_floor) + " times the adaptive step at rest " + describe(dt_rest) +
+                               " s (the guard would call it a blow-up)");
+      const double dt = s.fixed_dt > 0 ? s.fixed_dt : dt_rest;
+      const double steps = (c.settle + c.t_end) / dt;
+      if (!(steps <= 1e9))
+        t.fail(s.fixed_dt > 0 ? "fixed_dt" : "t_end", "the run would take " + describe(steps) + " steps of " + describe(dt) + " s (at most 1e9)");
+    }
+    check_output_count(t, "output_interval", c.output_interval, c.t_end);
     t.finish();
   }
   {
@@ -536,6 +705,8 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     c.output.front_interval = o.in_range("front_interval", 0.0, c.t_end, 0.0);
     c.output.diagnostics_interval = o.in_range("diagnostics_interval", 0.0, c.t_end, c.output_interval);
     if (c.output.diagnostics_interval == 0) c.output.diagnostics_interval = c.output_interval;
+    check_output_count(o, "front_interval", c.output.front_interval, c.t_end);
+    check_output_count(o, "diagnostics_interval", c.output.diagnostics_interval, c.t_end);
     o.finish();
   }
   {
@@ -547,6 +718,29 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
   c.still_water_level = g.fluid.front().z1;
   read_wavemaker(top, c);
   read_coupling(top, c);
+  {
+    // [turbulence]: the online grid statistics (after [wavemaker] and [grid], which it uses)
+    Section tb = top.table("turbulence");
+    TurbulenceConfig& tc = c.turbulence;
+    tc.grid = tb.boolean("grid", false);
+    const double wave_period = c.wavemaker.enabled ? c.wavemaker.period : 0.0;
+    tc.period = tb.has("period") || wave_period <= 0 ? tb.in_range("period", 1e-3, 1e4, wave_period > 0 ? wave_period : 1.0) : wave_period;
+    tc.bins = static_cast<int>(tb.integer("bins", 4, 1000, 121));
+    tc.start = tb.in_range("start", 0.0, 1e9, 2 * tc.period);
+    tc.transverse_factor = tb.in_range("transverse_factor", 1.0, 2.0, 1.4);
+    if (tc.grid) {
+      if (!tb.has("period") && wave_period <= 0) tb.fail("period", "missing: the case has no [wavemaker] to take it from");
+      if (!c.coupling.grid.enabled) tb.fail("grid", "needs a [grid] table (the statistics are per grid node)");
+      for (const char* f : {"u", "w", "vorticity"})
+        if (std::find(c.coupling.grid.fields.begin(), c.coupling.grid.fields.end(), f) == c.coupling.grid.fields.end())
+          tb.fail("grid", std::string("needs \"") + f + "\" among [grid] fields");
+      const double nodes = double(grid::GridSpec::covering(c.coupling.grid.x_min, c.coupling.grid.x_max, c.coupling.grid.z_min,
+                                                           c.coupling.grid.z_max, c.coupling.grid.spacing).nodes());
+      if (nodes * tc.bins * 7 * 8 > 8e9)
+        tb.fail("bins", "the sums would take " + describe(nodes * tc.bins * 56 / 1e9) + " GB (grid nodes x bins x 56 bytes): use fewer bins or a coarser or smaller [grid]");
+    }
+    tb.finish();
+  }
   top.finish();
   return c;
 }
