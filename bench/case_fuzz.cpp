@@ -523,4 +523,23 @@ CliOutcome check_case_cli(const std::string& binary, const std::string& text, co
   return r;
 }
 
+std::vector<BaseCase> read_base_cases(const std::vector<std::filesystem::path>& files) {
+  std::vector<BaseCase> out;
+  for (const auto& p : files) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    out.push_back({p.stem().string(), s.str()});
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> case_files_in(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    if (e.path().extension() == ".toml") paths.push_back(e.path());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
 }  // namespace surfsph::bench

@@ -17,6 +17,13 @@ namespace surfsph::bench {
 // inserted, arrays emptied or resized, unknown keys added. Deterministic in `rng`.
 std::string mutate(const std::string& toml_text, std::mt19937_64& rng);
 
+// The case files to mutate: every *.toml of `folder` (sorted) or the given files, by stem and text.
+struct BaseCase {
+  std::string name, text;
+};
+std::vector<BaseCase> read_base_cases(const std::vector<std::filesystem::path>& files);
+std::vector<std::filesystem::path> case_files_in(const std::filesystem::path& folder);
+
 // The generator of input `index` of a run with `seed`: every input is reproducible on its own.
 std::mt19937_64 input_rng(std::uint64_t seed, std::uint64_t index);
 

@@ -20,28 +20,15 @@ namespace surfsph::bench {
 
 namespace {
 
-struct Base {
-  std::string name, text;
-};
+using Base = BaseCase;
 
 std::vector<Base> load_bases(const std::vector<std::string>& files) {
   std::vector<std::filesystem::path> paths;
-  if (files.empty()) {
-    for (const auto& e : std::filesystem::directory_iterator(find_file("cases")))
-      if (e.path().extension() == ".toml") paths.push_back(e.path());
-    std::sort(paths.begin(), paths.end());
-  } else {
+  if (files.empty()) paths = case_files_in(find_file("cases"));
+  else
     for (const auto& f : files) paths.push_back(find_file(f));
-  }
   if (paths.empty()) throw cases::CaseError("fuzz: no case files to mutate");
-  std::vector<Base> out;
-  for (const auto& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    out.push_back({p.stem().string(), s.str()});
-  }
-  return out;
+  return read_base_cases(paths);
 }
 
 // The first `n` lines of a message, indented under its defect's line.

@@ -21,24 +21,9 @@ using namespace surfsph;
 
 namespace {
 
-struct Base {
-  std::string name, text;
-};
+using Base = bench::BaseCase;
 
-std::vector<Base> shipped_cases() {
-  std::vector<std::filesystem::path> paths;
-  for (const auto& e : std::filesystem::directory_iterator(surfsph::testing::source_path("cases")))
-    if (e.path().extension() == ".toml") paths.push_back(e.path());
-  std::sort(paths.begin(), paths.end());
-  std::vector<Base> out;
-  for (const auto& p : paths) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    out.push_back({p.stem().string(), s.str()});
-  }
-  return out;
-}
+std::vector<Base> shipped_cases() { return bench::read_base_cases(bench::case_files_in(surfsph::testing::source_path("cases"))); }
 
 constexpr std::uint64_t kSeed = 8;  // the number; any fixed seed will do
 
