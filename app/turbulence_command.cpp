@@ -98,6 +98,13 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     const std::size_t K = z.size();
     const std::size_t samples = std::min({t_all.size(), U.shape.empty() ? 0 : U.shape[0], W.shape.empty() ? 0 : W.shape[0], eta_k.size(), Ud.size()});
     const std::vector<double> t(t_all.begin(), t_all.begin() + samples);
+    // a node counts as in the water only below the free surface (the kernel-sum level
+    // eta_kernel): the surface nodes above it hold Shepard averages of the particles within
+    // a kernel support, which would count the crest's velocity over a column up to 2h too tall
+    std::vector<double> u_all = U.values, w_all = W.values;
+    for (std::size_t i = 0; i < samples; ++i)
+      for (std::size_t k = 0; k < K; ++k)
+        if (!(z[k] <= eta_k[i])) u_all[i * K + k] = w_all[i * K + k] = nan;
     const int available = samples ? int(std::floor((t.back() - g.t_start_s) / period + 1e-9)) : 0;
     g.periods = rq.periods > 0 ? std::min(rq.periods, available) : available;
     if (g.periods < 1) {
@@ -127,12 +134,12 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     i1 = i0;
     while (i1 < samples && t[i1] < g.t_start_s + g.periods * period) ++i1;
     for (std::size_t k = 0; k < K; ++k) {
-      node.push_back(analysis::point_turbulence(t, column(U.values, samples, K, k), column(W.values, samples, K, k), period,
+      node.push_back(analysis::point_turbulence(t, column(u_all, samples, K, k), column(w_all, samples, K, k), period,
                                                 g.t_start_s, g.periods, ens));
       for (int b = 0; b < B; ++b) u_ens_profile[std::size_t(b) * K + k] = node.back().u_ens[b];
     }
     for (std::size_t i = i0; i < i1; ++i)
-      for (std::size_t k = 0; k < K; ++k) u_window.push_back(U.values[i * K + k]);
+      for (std::size_t k = 0; k < K; ++k) u_window.push_back(u_all[i * K + k]);
     const double dz = K > 1 ? z[1] - z[0] : 0.0;
     const analysis::ProfileMean prof = analysis::profile_mean(u_window, i1 - i0, K, dz);
     g.flux_m2_s = prof.flux;

@@ -2,6 +2,8 @@
 // `surfsph turbulence RUN`: ensemble statistics at the gauges of a run (SPEC §4,
 // analysis/ensemble.hpp, analysis/spectrum.hpp), from RUN/gauges.h5 and RUN/case.toml.
 //
+// A column node is in the water while it is below the free surface (the kernel-sum level
+// eta_kernel); above it the gauge's u and w do not count.
 // Per gauge, over N whole periods after its warm-up (as `waves`: the warm-up plus the
 // travel time from the paddle, in whole periods):
 //   - eta_ens and U_ens (phase averages), their rms over the period;
