@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "analysis/spectrum.hpp"
+#include "app/report_format.hpp"
 #include "app/waves_command.hpp"
 #include "cases/case_config.hpp"
 #include "grid/series_file.hpp"
@@ -19,13 +20,6 @@ namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 double rms_about_mean(const std::vector<double>& v) {
   double s = 0, s2 = 0;
@@ -108,7 +102,7 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     const int available = samples ? int(std::floor((t.back() - g.t_start_s) / period + 1e-9)) : 0;
     g.periods = rq.periods > 0 ? std::min(rq.periods, available) : available;
     if (g.periods < 1) {
-      report.notes.push_back(name + ": no whole period after t = " + num(g.t_start_s) + " s: skipped");
+      report.notes.push_back(name + ": no whole period after t = " + csv_number(g.t_start_s) + " s: skipped");
       continue;
     }
     const std::size_t nb = std::size_t(B) * g.periods;
@@ -165,9 +159,9 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
       std::ostringstream s;
       s << "phase,t_s,eta_ens_m,U_ens_m_per_s,u_ens_m_per_s,w_ens_m_per_s,k_m2_per_s2,tau_nx_Pa,tau_nz_Pa,tau_ss_Pa,blocks\n";
       for (int b = 0; b < B; ++b)
-        s << num(ps.phase[b]) << ',' << num(ps.phase[b] * period) << ',' << num(eta_ens.mean[b]) << ',' << num(U_ens.mean[b]) << ','
-          << num(ps.u_ens[b]) << ',' << num(ps.w_ens[b]) << ',' << num(ps.k[b]) << ',' << num(ps.tau_nx[b]) << ',' << num(ps.tau_nz[b])
-          << ',' << num(ps.tau_ss[b]) << ',' << ps.count[b] << '\n';
+        s << csv_number(ps.phase[b]) << ',' << csv_number(ps.phase[b] * period) << ',' << csv_number(eta_ens.mean[b]) << ',' << csv_number(U_ens.mean[b]) << ','
+          << csv_number(ps.u_ens[b]) << ',' << csv_number(ps.w_ens[b]) << ',' << csv_number(ps.k[b]) << ',' << csv_number(ps.tau_nx[b]) << ',' << csv_number(ps.tau_nz[b])
+          << ',' << csv_number(ps.tau_ss[b]) << ',' << ps.count[b] << '\n';
       viz::write_atomically(out / (name + "_phase.csv"), s.str());
       report.files.push_back(out / (name + "_phase.csv"));
     }
@@ -175,16 +169,16 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
       std::ostringstream s;
       s << "z_m,u_mean_m_per_s,u_mean_wet_m_per_s,wet_fraction,k_mean_m2_per_s2,tau_nx_mean_Pa,tau_nz_mean_Pa,tau_ss_mean_Pa\n";
       for (std::size_t k = 0; k < K; ++k)
-        s << num(z[k]) << ',' << num(prof.u_mean[k]) << ',' << num(prof.u_mean_wet[k]) << ',' << num(prof.wet_fraction[k]) << ','
-          << num(node[k].k_mean) << ',' << num(mean_finite(node[k].tau_nx)) << ',' << num(mean_finite(node[k].tau_nz)) << ','
-          << num(mean_finite(node[k].tau_ss)) << '\n';
+        s << csv_number(z[k]) << ',' << csv_number(prof.u_mean[k]) << ',' << csv_number(prof.u_mean_wet[k]) << ',' << csv_number(prof.wet_fraction[k]) << ','
+          << csv_number(node[k].k_mean) << ',' << csv_number(mean_finite(node[k].tau_nx)) << ',' << csv_number(mean_finite(node[k].tau_nz)) << ','
+          << csv_number(mean_finite(node[k].tau_ss)) << '\n';
       viz::write_atomically(out / (name + "_profile.csv"), s.str());
       report.files.push_back(out / (name + "_profile.csv"));
     }
     if (!su.f.empty()) {  // G_spectrum.csv
       std::ostringstream s;
       s << "f_Hz,S_uu_m2_per_s2_per_Hz,S_ww_m2_per_s2_per_Hz\n";
-      for (std::size_t m = 1; m < su.f.size(); ++m) s << num(su.f[m]) << ',' << num(su.psd[m]) << ',' << num(sw.psd[m]) << '\n';
+      for (std::size_t m = 1; m < su.f.size(); ++m) s << csv_number(su.f[m]) << ',' << csv_number(su.psd[m]) << ',' << csv_number(sw.psd[m]) << '\n';
       viz::write_atomically(out / (name + "_spectrum.csv"), s.str());
       report.files.push_back(out / (name + "_spectrum.csv"));
     }
@@ -197,16 +191,16 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     s << "gauge,x_m,d_m,t_start_s,periods,z_swl_m,k_swl_m2_per_s2,k_max_column_m2_per_s2,eta_ens_rms_m,U_ens_rms_m_per_s,"
          "U_ens_mean_m_per_s,flux_m2_per_s,normalised_flux,slope_u,slope_w\n";
     for (const auto& g : report.gauges) {
-      s << g.gauge << ',' << num(g.x_m) << ',' << num(g.d_m) << ',' << num(g.t_start_s) << ',' << g.periods;
+      s << g.gauge << ',' << csv_number(g.x_m) << ',' << csv_number(g.d_m) << ',' << csv_number(g.t_start_s) << ',' << g.periods;
       for (double v : {g.z_swl_m, g.k_swl, g.k_max_column, g.eta_rms_m, g.U_rms_m_s, g.U_mean_m_s, g.flux_m2_s, g.normalised_flux,
                        g.slope_u, g.slope_w})
-        s << ',' << num(v);
+        s << ',' << csv_number(v);
       s << '\n';
       jg.push_back({{"gauge", g.gauge}, {"x_m", g.x_m}, {"d_m", g.d_m}, {"t_start_s", g.t_start_s}, {"periods", g.periods},
-                    {"z_swl_m", g.z_swl_m}, {"k_swl_m2_per_s2", jnum(g.k_swl)}, {"k_max_column_m2_per_s2", jnum(g.k_max_column)},
-                    {"eta_ens_rms_m", jnum(g.eta_rms_m)}, {"U_ens_rms_m_per_s", jnum(g.U_rms_m_s)}, {"U_ens_mean_m_per_s", jnum(g.U_mean_m_s)},
-                    {"flux_m2_per_s", jnum(g.flux_m2_s)}, {"normalised_flux", jnum(g.normalised_flux)},
-                    {"slope_u", jnum(g.slope_u)}, {"slope_w", jnum(g.slope_w)}});
+                    {"z_swl_m", g.z_swl_m}, {"k_swl_m2_per_s2", json_number(g.k_swl)}, {"k_max_column_m2_per_s2", json_number(g.k_max_column)},
+                    {"eta_ens_rms_m", json_number(g.eta_rms_m)}, {"U_ens_rms_m_per_s", json_number(g.U_rms_m_s)}, {"U_ens_mean_m_per_s", json_number(g.U_mean_m_s)},
+                    {"flux_m2_per_s", json_number(g.flux_m2_s)}, {"normalised_flux", json_number(g.normalised_flux)},
+                    {"slope_u", json_number(g.slope_u)}, {"slope_w", json_number(g.slope_w)}});
     }
     viz::write_atomically(out / "turbulence.csv", s.str());
     report.files.push_back(out / "turbulence.csv");

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "analysis/waves.hpp"
+#include "app/report_format.hpp"
 #include "cases/case_config.hpp"
 #include "sph/piston_wavemaker.hpp"
 #include "grid/series_file.hpp"
@@ -28,14 +29,6 @@ const char* const kCriterion =
     "front angle theta = atan(max d(eta)/dt on the crest's front / sqrt(g (d + crest))), median over the waves; "
     "breaking onset = the first gauge (in x) whose median theta exceeds 60 deg";
 
-std::string csv_number(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // The first rows of a series that every series of the gauge has (a killed run may be ragged).
 std::vector<double> head(std::vector<double> v, std::size_t n) {

@@ -14,20 +14,9 @@ using namespace surfsph;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = surfsph::testing::ProgramResult;
 
-Result run(const std::string& args, const std::string& prefix = "") {
-  const auto log = std::filesystem::temp_directory_path() / "surfsph_cli_output.txt";
-  const std::string cmd = prefix + std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
+Result run(const std::string& args, const std::string& prefix = "") { return surfsph::testing::run_surfsph(args, prefix); }
 
 const std::string good = R"(
 [geometry]

@@ -35,20 +35,11 @@ const std::string kSets =
     " --set sph.dx=0.02 --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
     " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1";
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = surfsph::testing::ProgramResult;
 
-// Runs surfsph with `args`; `env` is prepended to the command ("SURFSPH_FAULT=... ").
+// The program on one thread, with `env` before it ("SURFSPH_FAULT=... ").
 Result run_surfsph(const std::string& args, const std::string& env = "") {
-  const auto log = fs::temp_directory_path() / "surfsph_restart_output.txt";
-  const std::string cmd = env + "OMP_NUM_THREADS=1 " + std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), s.str()};
+  return surfsph::testing::run_surfsph(args, env + "OMP_NUM_THREADS=1 ");
 }
 
 // Starts `surfsph run` in the background, waits for its first checkpoint (a new one, where

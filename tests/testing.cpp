@@ -1,6 +1,11 @@
 #include "testing.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace surfsph::testing {
@@ -24,6 +29,16 @@ std::filesystem::path shared_data(const std::string& file) {
   const auto p = std::filesystem::path(SURFSPH_SOURCE_DIR) / ".." / "shared" / "data" / file;
   if (!std::filesystem::exists(p)) throw std::runtime_error("missing shared data " + p.string());
   return p;
+}
+
+ProgramResult run_surfsph(const std::string& args, const std::string& prefix) {
+  const auto log = std::filesystem::temp_directory_path() / ("surfsph_program_output_" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = prefix + std::string(SURFSPH_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), s.str()};
 }
 
 cases::CaseConfig load_project_case(const std::string& file) { return cases::load_case(source_path("cases/" + file)); }

@@ -15,6 +15,14 @@ std::filesystem::path write_case(const std::string& name, const std::string& tom
 std::filesystem::path source_path(const std::string& relative);
 // The measured data folder shared with the project (../shared/data from the root).
 std::filesystem::path shared_data(const std::string& file);
+// Runs the surfsph program with `args` (stdout and stderr captured); `prefix` goes before
+// the command ("SURFSPH_FAULT=... ", "timeout -s KILL 3 "). The code is the exit status, or
+// 128 + the signal that ended it.
+struct ProgramResult {
+  int code;
+  std::string output;
+};
+ProgramResult run_surfsph(const std::string& args, const std::string& prefix = "");
 // Loads a case file from cases/, with some "[table] key = value" lines replaced.
 cases::CaseConfig load_project_case(const std::string& file);
 
