@@ -297,11 +297,15 @@ void CaseRun::sample_coupling(bool final) {
   flush_series(final);
 }
 
-// HDF5 series are flushed at most once a wall-clock second (and at the end): a run killed
-// at any moment keeps every sample up to its last flush.
+// HDF5 series are flushed 1 s, 2 s, 4 s, ... of wall time apart, then every 5 minutes, and
+// at every checkpoint and at the end: a run killed at any moment keeps every sample up to
+// its last flush. Why not more often: in SWMR mode HDF5 never reuses freed file space, so
+// each flush leaks the partly filled chunks it writes (flushing once a second made a
+// 10 mm flume's gauges.h5 3.5 GB for about 50 MB of data).
 void CaseRun::flush_series(bool force) {
   const double now = now_s();
-  if (!force && now - last_flush_wall_ < 1.0) return;
+  if (!force && now - last_flush_wall_ < flush_gap_s_) return;
+  if (!force) flush_gap_s_ = std::min(2.0 * flush_gap_s_, 300.0);
   const double t0 = now;
   if (gauge_rec_) gauge_rec_->flush();
   if (grid_rec_) grid_rec_->flush();
@@ -565,7 +569,6 @@ void CaseRun::write_turbulence_fields() {
     f.state.assign(spec.nodes(), grid::NodeState::dry);
     for (std::size_t n = 0; n < spec.nodes(); ++n)
       if (a.count[n] > 0) f.state[n] = grid::NodeState::interior;
-    f.kernel_sum = Eigen::ArrayXd::Zero(Eigen::Index(spec.nodes()));
     const std::pair<const char*, const std::vector<double>*> fields[] = {
         {"vorticity_ens", &a.omega_ens}, {"k_ens", &a.k},          {"tau_nx", &a.tau_nx}, {"tau_nz", &a.tau_nz},
         {"tau_ss", &a.tau_ss},           {"u_ens", &a.u_ens},      {"w_ens", &a.w_ens},   {"samples", &a.count}};

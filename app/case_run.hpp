@@ -140,6 +140,7 @@ class CaseRun {
   std::optional<coupling::GridRecorder> grid_rec_;
   std::optional<viz::PvdCollection> grid_pvd_;
   double next_gauge_ = 0, next_grid_ = 0, next_vti_ = 0, last_flush_wall_ = 0, output_wall_ = 0;
+  double flush_gap_s_ = 1.0;  // wall time from one series flush to the next: doubles up to 300 s
   // [turbulence] grid: the online phase statistics and when the next grid sample is due
   std::optional<analysis::PhaseAccumulator> phase_;
   double next_phase_ = 0, accumulate_wall_ = 0;

@@ -1,5 +1,6 @@
 #include "app/export_gauges.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -38,12 +39,20 @@ std::vector<std::filesystem::path> export_gauges_csv(const std::filesystem::path
   for (const std::string& name : r.members("gauges")) {
     const std::string g = "gauges/" + name;
     const std::vector<double> z = r.read(g + "/z").values;
-    std::vector<std::string> header{"t_s", "eta_top_m", "eta_kernel_m", "U_m_per_s"};
-    std::vector<grid::SeriesData> cols{r.read(g + "/eta_top"), r.read(g + "/eta_kernel"), r.read(g + "/U")};
+    // one value per sample (Q is absent from files written before it existed)
+    const std::pair<const char*, const char*> scalars[] = {
+        {"eta_top", "eta_top_m"}, {"eta_kernel", "eta_kernel_m"}, {"U", "U_m_per_s"}, {"Q", "Q_m2_per_s"}};
+    std::vector<std::string> header{"t_s"};
+    std::vector<grid::SeriesData> cols;
+    for (const auto& [series, column] : scalars)
+      if (series != std::string("Q") || r.has(g + "/Q")) {
+        header.push_back(column);
+        cols.push_back(r.read(g + "/" + series));
+      }
     std::vector<grid::SeriesData> fields;
     std::vector<std::string> field_names;
     for (const std::string& m : r.members(g)) {
-      if (m == "z" || m == "eta_top" || m == "eta_kernel" || m == "U" || m == "state") continue;
+      if (m == "z" || m == "state" || std::any_of(std::begin(scalars), std::end(scalars), [&](const auto& sc) { return m == sc.first; })) continue;
       fields.push_back(r.read(g + "/" + m));
       field_names.push_back(m);
     }

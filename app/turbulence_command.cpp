@@ -136,8 +136,21 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
       for (std::size_t k = 0; k < K; ++k) u_window.push_back(u_all[i * K + k]);
     const double dz = K > 1 ? z[1] - z[0] : 0.0;
     const analysis::ProfileMean prof = analysis::profile_mean(u_window, i1 - i0, K, dz);
-    g.flux_m2_s = prof.flux;
-    g.normalised_flux = analysis::normalised_flux(u_ens_profile, B, K);
+    g.flux_column_m2_s = prof.flux;
+    g.normalised_flux_column = analysis::normalised_flux(u_ens_profile, B, K);
+    if (h5.has(grp + "/Q")) {
+      const std::vector<double> Qd = h5.read(grp + "/Q").values;
+      const std::vector<double> q(Qd.begin(), Qd.begin() + std::min(samples, Qd.size()));
+      const std::vector<double> tq(t.begin(), t.begin() + q.size());
+      const analysis::PhaseMean Q_ens = analysis::phase_average(analysis::block_average(tq, q, g.t_start_s, dtb, nb), B);
+      g.flux_m2_s = mean_finite(Q_ens.mean);
+      g.normalised_flux = analysis::normalised_flux(Q_ens.mean, B, 1);
+    } else {
+      g.flux_m2_s = g.flux_column_m2_s;
+      g.normalised_flux = g.normalised_flux_column;
+      if (report.notes.empty() || report.notes.back().find("no Q") == std::string::npos)
+        report.notes.push_back(h5_file.string() + " has no Q (written before it existed): the fluxes are the column's");
+    }
     g.k_swl = node[swl_node].k_mean;
     g.k_max_column = 0;
     for (const auto& p : node)
@@ -189,17 +202,18 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
   {
     std::ostringstream s;
     s << "gauge,x_m,d_m,t_start_s,periods,z_swl_m,k_swl_m2_per_s2,k_max_column_m2_per_s2,eta_ens_rms_m,U_ens_rms_m_per_s,"
-         "U_ens_mean_m_per_s,flux_m2_per_s,normalised_flux,slope_u,slope_w\n";
+         "U_ens_mean_m_per_s,flux_m2_per_s,normalised_flux,flux_column_m2_per_s,normalised_flux_column,slope_u,slope_w\n";
     for (const auto& g : report.gauges) {
       s << g.gauge << ',' << csv_number(g.x_m) << ',' << csv_number(g.d_m) << ',' << csv_number(g.t_start_s) << ',' << g.periods;
       for (double v : {g.z_swl_m, g.k_swl, g.k_max_column, g.eta_rms_m, g.U_rms_m_s, g.U_mean_m_s, g.flux_m2_s, g.normalised_flux,
-                       g.slope_u, g.slope_w})
+                       g.flux_column_m2_s, g.normalised_flux_column, g.slope_u, g.slope_w})
         s << ',' << csv_number(v);
       s << '\n';
       jg.push_back({{"gauge", g.gauge}, {"x_m", g.x_m}, {"d_m", g.d_m}, {"t_start_s", g.t_start_s}, {"periods", g.periods},
                     {"z_swl_m", g.z_swl_m}, {"k_swl_m2_per_s2", json_number(g.k_swl)}, {"k_max_column_m2_per_s2", json_number(g.k_max_column)},
                     {"eta_ens_rms_m", json_number(g.eta_rms_m)}, {"U_ens_rms_m_per_s", json_number(g.U_rms_m_s)}, {"U_ens_mean_m_per_s", json_number(g.U_mean_m_s)},
                     {"flux_m2_per_s", json_number(g.flux_m2_s)}, {"normalised_flux", json_number(g.normalised_flux)},
+                    {"flux_column_m2_per_s", json_number(g.flux_column_m2_s)}, {"normalised_flux_column", json_number(g.normalised_flux_column)},
                     {"slope_u", json_number(g.slope_u)}, {"slope_w", json_number(g.slope_w)}});
     }
     viz::write_atomically(out / "turbulence.csv", s.str());
@@ -212,7 +226,8 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     j["transverse_factor"] = ens.transverse_factor;
     j["rho_kg_per_m3"] = ens.rho;
     j["spectra"] = {{"segment_blocks", rq.segment}, {"window", "Hann, half overlap"}, {"fs_Hz", fs}, {"slope_band_Hz", {rq.f_lo, rq.f_hi}}};
-    j["flux"] = "sum_z u_mean dz with dry samples as 0; normalised: |sum u_ens| / sum |u_ens| over bins x nodes";
+    j["flux"] = "period mean of the particle flux Q; normalised: |sum Q_ens| / sum |Q_ens| over the bins";
+    j["flux_column"] = "sum_z u_mean dz with dry samples as 0; normalised: |sum u_ens| / sum |u_ens| over bins x nodes";
     j["gauges"] = jg;
     viz::write_atomically(out / "turbulence.json", j.dump(2) + "\n");
     report.files.push_back(out / "turbulence.json");

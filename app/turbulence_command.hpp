@@ -9,9 +9,13 @@
 //   - eta_ens and U_ens (phase averages), their rms over the period;
 //   - at every column node: u_ens, w_ens, <u'^2>, <w'^2>, <u'w'>, k_ens (transverse factor
 //     f), tau_nx, tau_nz, tau_ss per phase bin; the period means give the profiles;
-//   - u_mean(z) (dry counted as 0: what carries the flux) and over wet samples only (the
-//     undertow and drift profile), the volume flux sum u_mean dz, and the normalised flux
-//     |∫∫ u_ens| / ∫∫ |u_ens| of the phase-averaged profile;
+//   - u_mean(z) (dry counted as 0) and over wet samples only (the undertow and drift
+//     profile);
+//   - the volume flux: the period mean of the gauge's particle flux Q (coupling/gauges.hpp)
+//     and its normalised form |∫ Q_ens| / ∫ |Q_ens| over the period (SPEC §4: below 5 %).
+//     The same two from the column (sum u_mean dz, and |∫∫ u_ens| / ∫∫ |u_ens|) are kept
+//     as flux_column and normalised_flux_column; they are biased at steep bore faces
+//     (see Q). Files written before Q existed get the column figures in both.
 //   - Welch spectra of u' and w' at the node nearest the still-water level (the 0.02 s blocks:
 //     Nyquist 25 Hz), with log-log slopes fitted over [f_lo, f_hi] to set against -5/3 and -3.
 // Writes into OUT (default RUN/turbulence): turbulence.csv and turbulence.json (one row per
@@ -46,7 +50,8 @@ struct GaugeTurbulence {
   double k_max_column = 0;             // largest period-mean k_ens in the column
   double eta_rms_m = 0, U_rms_m_s = 0; // rms of eta_ens and U_ens over the period
   double U_mean_m_s = 0;               // period mean of U_ens
-  double flux_m2_s = 0, normalised_flux = 0;
+  double flux_m2_s = 0, normalised_flux = 0;                // from Q
+  double flux_column_m2_s = 0, normalised_flux_column = 0;  // from the column's u
   double slope_u = 0, slope_w = 0;     // spectra at the still-water node
 };
 

@@ -42,7 +42,7 @@ std::vector<std::string> projected_for(const std::vector<std::string>& wanted) {
 
 Coupler::Coupler(const CouplingConfig& cfg, const sph::SolverConfig& solver, std::function<double(double)> bed_z,
                  double tank_length)
-    : cfg_(cfg), dx_(solver.dx), projector_(solver.kernel, solver.h, cfg.complete_kernel_sum, cfg.interior) {
+    : cfg_(cfg), dx_(solver.dx), h_(solver.h), rho0_(solver.rho0), projector_(solver.kernel, solver.h, cfg.complete_kernel_sum, cfg.interior) {
   for (const GaugeSpec& g : cfg_.gauges.gauges) columns_.push_back(make_column(g, bed_z(g.x), cfg_.gauges.z_top, dx_));
   if (!cfg_.gauges.gauges.empty() && !contains(cfg_.gauges.fields, "u")) cfg_.gauges.fields.insert(cfg_.gauges.fields.begin(), "u");
   gauges_.resize(columns_.size());
@@ -126,12 +126,14 @@ const std::vector<GaugeSample>& Coupler::sample_gauges(sph::Simulation& sim) {
   const ParticleSource src = particle_source(sim.particles(), sim.current_cells());
   const std::vector<ParticleField> fields = particle_fields(proj);
   const std::vector<double> top = top_particle_levels(columns_, sim.particles(), dx_);
+  const std::vector<double> flux = volume_fluxes(columns_, sim.particles(), h_, rho0_);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     GaugeSample& s = gauges_[i];
     projector_.project(src, {}, fields, s.column);
     s.eta_top = top[i];
     s.eta_kernel = kernel_sum_level(s.column);
     s.U = depth_averaged(s.column, "u", s.eta_kernel);
+    s.Q = flux[i];
     derive(s.column, cfg_.gauges.fields);
   }
   wall_s_ += now_s() - t0;

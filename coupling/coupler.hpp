@@ -74,7 +74,7 @@ class Coupler {
   void derive(grid::NodeFields& f, const std::vector<std::string>& wanted) const;
 
   CouplingConfig cfg_;
-  double dx_;
+  double dx_, h_, rho0_;
   Projector projector_;
   std::vector<GaugeColumn> columns_;
   std::vector<std::uint8_t> grid_solid_;
@@ -87,7 +87,7 @@ class Coupler {
   double wall_s_ = 0;
 };
 
-// gauges.h5: /t; per gauge /gauges/NAME/{z, eta_top, eta_kernel, U, state, <fields>}
+// gauges.h5: /t; per gauge /gauges/NAME/{z, eta_top, eta_kernel, U, Q, state, <fields>}
 // (rows of the column's nodes), attributes x_m and z_bed_m.
 class GaugeRecorder {
  public:
@@ -101,7 +101,7 @@ class GaugeRecorder {
  private:
   grid::SeriesFile file_;
   int t_ = -1;
-  struct Ids { int eta_top, eta_kernel, U, state; std::vector<int> fields; };
+  struct Ids { int eta_top, eta_kernel, U, Q, state; std::vector<int> fields; };
   std::vector<Ids> ids_;
   std::vector<std::string> fields_;
   std::vector<std::uint8_t> state_row_;

@@ -42,25 +42,51 @@ double depth_averaged(const grid::NodeFields& column, const std::string& field, 
   return integral / (z_top - g.z0);
 }
 
-std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx) {
-  std::vector<double> top(gauges.size(), -std::numeric_limits<double>::infinity());
-  // gauges ordered by x, so each particle finds its gauges by binary search
+namespace {
+
+// Calls f(gauge index, particle index) for every fluid particle within `band` of a gauge's
+// x, in one pass over the particles (gauges sorted by x, found by binary search).
+template <class F>
+void for_fluid_near_gauges(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double band, F&& f) {
   std::vector<std::size_t> order(gauges.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gauges[a].x < gauges[b].x; });
   std::vector<double> xs(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) xs[i] = gauges[order[i]].x;
-  const double band = dx, half = 0.5 * dx;
   for (std::size_t a = 0; a < P.size(); ++a) {
     if (P.kind[a] != sph::Kind::fluid) continue;
     auto it = std::lower_bound(xs.begin(), xs.end(), P.x[a] - band);
     for (; it != xs.end() && *it <= P.x[a] + band; ++it) {
       const std::size_t g = order[it - xs.begin()];
-      if (std::abs(P.x[a] - gauges[g].x) <= band) top[g] = std::max(top[g], P.z[a]);
+      if (std::abs(P.x[a] - gauges[g].x) <= band) f(g, a);
     }
   }
-  for (double& t : top) t = std::isfinite(t) ? t + half : std::nan("");
+}
+
+// The 1-D cubic B-spline (M4), normalised over the line: support 2h.
+double cubic_spline_1d(double r, double h) {
+  const double q = std::abs(r) / h;
+  const double c = 2.0 / (3.0 * h);
+  if (q < 1) return c * (1 - 1.5 * q * q + 0.75 * q * q * q);
+  if (q < 2) return c * 0.25 * (2 - q) * (2 - q) * (2 - q);
+  return 0;
+}
+
+}  // namespace
+
+std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx) {
+  std::vector<double> top(gauges.size(), -std::numeric_limits<double>::infinity());
+  for_fluid_near_gauges(gauges, P, dx, [&](std::size_t g, std::size_t a) { top[g] = std::max(top[g], P.z[a]); });
+  for (double& t : top) t = std::isfinite(t) ? t + 0.5 * dx : std::nan("");
   return top;
+}
+
+std::vector<double> volume_fluxes(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double h, double rho0) {
+  std::vector<double> q(gauges.size(), 0.0);
+  for_fluid_near_gauges(gauges, P, 2 * h, [&](std::size_t g, std::size_t a) {
+    q[g] += P.m[a] / rho0 * P.u[a] * cubic_spline_1d(P.x[a] - gauges[g].x, h);
+  });
+  return q;
 }
 
 }  // namespace surfsph::coupling

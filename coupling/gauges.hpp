@@ -12,6 +12,14 @@
 //              the kernel support, not one);
 //   U          the depth-averaged u from the bed to eta_kernel (trapezoidal over the
 //              wet nodes, the last part up to eta_kernel at the top wet node's value).
+//   Q          the volume flux per unit width through the section, from the particles:
+//              sum_p (m_p/rho0) u_p W1(x - x_p), W1 the 1-D cubic B-spline with the run's h
+//              (support 2h). Particle mass is conserved, so the time mean of Q is the mean
+//              flux through the section (zero in a closed flume at steady state). The sum
+//              of the column's u up to eta_kernel is not: at a steep bore face a node whose
+//              kernel sum is just over 0.5 counts as full of the face's fast water (in a
+//              10 mm flume run it made the mean flux +4e-3 m^2/s in the surf zone, where
+//              the particles' volume budget gives -4.5e-4).
 // A gauge with no fluid over it (a dry swash gauge) reads NaN for all three.
 #include <string>
 #include <vector>
@@ -36,7 +44,7 @@ struct GaugeColumn {
 GaugeColumn make_column(const GaugeSpec& g, double z_bed, double z_top, double dz);
 
 struct GaugeSample {
-  double eta_top = 0, eta_kernel = 0, U = 0;
+  double eta_top = 0, eta_kernel = 0, U = 0, Q = 0;
   grid::NodeFields column;  // "u" must be among the projected fields for U
 };
 
@@ -47,5 +55,8 @@ double depth_averaged(const grid::NodeFields& column, const std::string& field, 
 // The top fluid particle's height + dx/2 within |x_p - x| <= dx for every gauge, in one
 // pass over the particles (NaN for a gauge with none).
 std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx);
+
+// Q for every gauge (0 where no fluid is within 2h), in one pass over the particles.
+std::vector<double> volume_fluxes(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double h, double rho0);
 
 }  // namespace surfsph::coupling

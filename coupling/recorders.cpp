@@ -33,6 +33,7 @@ GaugeRecorder::GaugeRecorder(const std::filesystem::path& file, const Coupler& c
     Ids ids{file_.add_series(g + "/eta_top", {}, grid::Storage::float64, "m"),
             file_.add_series(g + "/eta_kernel", {}, grid::Storage::float64, "m"),
             file_.add_series(g + "/U", {}, grid::Storage::float64, "m/s"),
+            file_.add_series(g + "/Q", {}, grid::Storage::float64, "m^2/s"),
             file_.add_series(g + "/state", {K}, grid::Storage::uint8, "0 dry, 1 interior, 2 surface, 3 solid"),
             {}};
     for (const std::string& f : fields_) ids.fields.push_back(file_.add_series(g + "/" + f, {K}, grid::Storage::float64, field_units(f)));
@@ -49,6 +50,7 @@ void GaugeRecorder::record(double t, const std::vector<GaugeSample>& samples) {
     file_.append(ids.eta_top, &s.eta_top);
     file_.append(ids.eta_kernel, &s.eta_kernel);
     file_.append(ids.U, &s.U);
+    file_.append(ids.Q, &s.Q);
     state_row_.assign(s.column.state.size(), 0);
     for (std::size_t k = 0; k < state_row_.size(); ++k) state_row_[k] = static_cast<std::uint8_t>(s.column.state[k]);
     file_.append(ids.state, state_row_.data());

@@ -8,6 +8,8 @@
 // - Series are chunked (unlimited first dimension), shuffled and deflated; each append
 //   grows the extent by one row and writes that row as a hyperslab. Small rows share a
 //   chunk of up to 1024 rows; grid-sized rows get one chunk per row.
+//   SWMR never reuses freed file space: every flush of a partly filled chunk leaks the
+//   chunk's earlier copy, so writers flush rarely (app/case_run.cpp).
 // - Every hid_t lives in an RAII Handle; every failing HDF5 call becomes a
 //   SeriesFileError naming the file, the object and what failed. HDF5's own error stack
 //   printing is switched off (per thread: Debian's HDF5 is a thread-safe build, whose
@@ -155,9 +157,10 @@ hid_t file_type_of(Storage storage) {
   return H5T_IEEE_F64LE;
 }
 
-// Rows per chunk: one for grid-sized rows, otherwise about 8192 values, at most 1024 rows.
+// Rows per chunk: one for grid-sized rows, otherwise about 2048 values, at most 1024 rows.
+// Small chunks fill quickly, so few are flushed half full (SWMR leaks what a flush rewrites).
 hsize_t rows_per_chunk(std::size_t row_values) {
-  constexpr std::size_t big_row = 4096, target_values = 8192, max_rows = 1024;
+  constexpr std::size_t big_row = 4096, target_values = 2048, max_rows = 1024;
   if (row_values >= big_row) return 1;
   return std::clamp<std::size_t>(target_values / row_values, 1, max_rows);
 }

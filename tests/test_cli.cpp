@@ -208,7 +208,9 @@ TEST(Cli, CoupledRunFilesAndExport) {
       "assert np.all(abs(g['eta_top'][:] - 0.1) < 0.006) and np.all(abs(g['eta_kernel'][:] - 0.1) < 0.005), g['eta_kernel'][:]\n"
       "assert np.all(np.isnan(f['gauges/dry/eta_top'][:])) and np.all(f['gauges/dry/state'][:] == 0)\n"
       "rows = list(csv.reader(open(d + '/gauges_csv/in_water.csv')))\n"
-      "assert rows[0][:4] == ['t_s', 'eta_top_m', 'eta_kernel_m', 'U_m_per_s'] and len(rows) == 12, rows[0][:5]\n"
+      "assert rows[0][:5] == ['t_s', 'eta_top_m', 'eta_kernel_m', 'U_m_per_s', 'Q_m2_per_s'] and len(rows) == 12, rows[0][:5]\n"
+      "assert all(abs(float(rows[i + 1][4]) - g['Q'][i]) <= 1e-9 * (1 + abs(g['Q'][i])) for i in range(11))\n"
+      "assert np.all(f['gauges/dry/Q'][:] == 0)\n"
       "assert all(abs(float(rows[i + 1][2]) - g['eta_kernel'][i]) < 1e-8 for i in range(11))\n"
       "p = g['p'][:]; col = rows[0].index('p_Pa@z=%.4f' % z[2])\n"
       "assert abs(float(rows[-1][col]) - p[-1, 2]) < 1e-6 * abs(p[-1, 2])\n"
@@ -243,8 +245,9 @@ TEST(Cli, CoupledRunFilesAndExport) {
   EXPECT_EQ(run("export gauges " + file.parent_path().string() + " --csv").code, 2);  // no gauges.h5
 }
 
-// SIGKILL mid-run: gauges.h5 opens and holds every sample up to its last flush (at most a
-// second of wall time behind), and the export still works.
+// SIGKILL mid-run: gauges.h5 opens and holds every sample up to its last flush (1 s, 2 s,
+// 4 s ... of wall time apart, so 3 s into the run the file holds the first second or more),
+// and the export still works.
 TEST(Cli, KilledRunLeavesReadableGaugeFile) {
   const auto file = surfsph::testing::write_case("coupled_killed", replace(coupled, "t_end = 0.02", "t_end = 50.0"));
   const auto out = file.parent_path() / "out";

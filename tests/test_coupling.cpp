@@ -85,6 +85,29 @@ TEST(Gauges, StillWaterLevelsAndDepthAverage) {
   }
 }
 
+// Q, the particles' volume flux through each gauge's section, for a sheared current
+// u = 0.1 + 2 z over the flat bed: exactly the integral 0.1 d + d^2 = 0.06 m^2/s (d = 0.2 m),
+// but for the 1-D kernel's sum over the lattice's columns, 1 within 0.35 % at h = 1.3 dx.
+// At the slope's toe (x = 0.3) and on it (x = 0.5) the particles within 2h stand on other
+// beds than the gauge's (the lattice cut in steps along the slope): within 2 %. The column estimate (the sum of u up to eta_kernel) is the same here; it is
+// not at a steep bore face (coupling/gauges.hpp).
+TEST(Gauges, VolumeFluxOfAShearedCurrent) {
+  Tank t("gauges_flux");
+  sph::Particles& P = t.sim->particles();
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) P.u[a] = 0.1 + 2 * P.z[a];
+  const auto& samples = t.coupler->sample_gauges(*t.sim);
+  ASSERT_EQ(samples.size(), 3u);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double z_b = t.coupler->columns()[i].z_bed, d = 0.2 - z_b;
+    const double exact = 0.1 * d + (0.2 * 0.2 - z_b * z_b);
+    EXPECT_NEAR(samples[i].Q, exact, (i == 0 ? 0.004 : 0.02) * exact) << samples[i].column.spec.x0;
+  }
+  // no fluid within 2h: no flux
+  coupling::GaugeColumn far{"far", 5.0, 0.0, t.coupler->columns()[0].nodes};
+  EXPECT_EQ(coupling::volume_fluxes({far}, P, t.c.solver.h, t.c.solver.rho0)[0], 0.0);
+}
+
 TEST(Gauges, DryGaugeReadsNaN) {
   grid::NodeFields col;
   col.spec = grid::GridSpec{0.5, 0.0, 0.01, 1, 10};

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 
@@ -210,4 +212,81 @@ TEST(Scales, SF05GaugesAgainstHandValues) {
     EXPECT_DOUBLE_EQ(s->dx_needed_m, h.dx) << h.gauge;
     EXPECT_GT(s->particles, 0) << h.gauge;
   }
+}
+
+// `surfsph turbulence` end to end, on a gauge file written with known signals (the SF05
+// case beside it for the period and the warm-up): 100 Hz samples of
+//   eta = d + 0.05 cos, U = 0.3 cos, Q = 0.002 + 0.05 cos (m^2/s),
+//   u = 0.3 cos + 0.04 noise, w = 0.1 sin + 0.03 noise at every node (all below eta).
+// The 0.02 s blocks average two samples, so the noise's block variance is half its own.
+TEST(TurbulenceCommand, SyntheticGaugeFileEndToEnd) {
+  namespace fs = std::filesystem;
+  const fs::path run = surfsph::testing::scratch_dir("turbulence_e2e");
+  fs::copy_file(surfsph::testing::source_path("cases/sf05.toml"), run / "case.toml");
+  const double d = 0.34, q0 = 0.002, A = 0.05, su = 0.04, sw = 0.03, x = 1.094, fs_hz = 100;
+  const int periods = 30, K = 15;  // z = 0 ... 0.28 m
+  const int samples = int(periods * T * fs_hz);
+  {
+    surfsph::grid::SeriesFile f(run / "gauges.h5");
+    using surfsph::grid::Storage;
+    const std::string g = "gauges/G1";
+    std::vector<double> z(K);
+    for (int k = 0; k < K; ++k) z[k] = 0.02 * k;
+    f.add_array(g + "/z", {std::size_t(K)}, z, "m");
+    f.set_attribute(g, "x_m", x);
+    f.set_attribute(g, "z_bed_m", 0.0);
+    const int t_id = f.add_series("t", {}, Storage::float64, "s");
+    const int eta_id = f.add_series(g + "/eta_kernel", {}, Storage::float64, "m");
+    const int U_id = f.add_series(g + "/U", {}, Storage::float64, "m/s");
+    const int Q_id = f.add_series(g + "/Q", {}, Storage::float64, "m^2/s");
+    const int u_id = f.add_series(g + "/u", {std::size_t(K)}, Storage::float64, "m/s");
+    const int w_id = f.add_series(g + "/w", {std::size_t(K)}, Storage::float64, "m/s");
+    f.start_appending();
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> n01(0.0, 1.0);
+    std::vector<double> u(K), w(K);
+    for (int i = 0; i < samples; ++i) {
+      // off the block edges (t_start + j 0.02 s), as a run's samples are: each block holds two
+      const double t = (i + 0.3) / fs_hz, c = std::cos(2 * kPi * t / T), s = std::sin(2 * kPi * t / T);
+      const double eta = d + 0.05 * c, U = 0.3 * c, Q = q0 + A * c;
+      for (int k = 0; k < K; ++k) { u[k] = 0.3 * c + su * n01(rng); w[k] = 0.1 * s + sw * n01(rng); }
+      f.append(t_id, &t);
+      f.append(eta_id, &eta);
+      f.append(U_id, &U);
+      f.append(Q_id, &Q);
+      f.append(u_id, u.data());
+      f.append(w_id, w.data());
+    }
+  }
+  const auto r = surfsph::testing::run_surfsph("turbulence " + run.string() + " --band 1,8");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(run / "turbulence" / "turbulence.json");
+  ASSERT_TRUE(in) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["gauges"].size(), 1u);
+  const auto& g = j["gauges"][0];
+  const int N = g["periods"];
+  EXPECT_GE(N, periods - 6);  // the warm-up and the travel time to G1 take a few
+  EXPECT_NEAR(double(g["z_swl_m"]), 0.28, 1e-12);
+  // the mean flux is q0, exactly: whole periods of blocks average the cosine out
+  EXPECT_NEAR(double(g["flux_m2_per_s"]), q0, 1e-9);
+  // |sum Q_ens| / sum |Q_ens| over the period: q0 / mean |q0 + A cos|
+  double mean_abs = 0;
+  for (int b = 0; b < 1000; ++b) mean_abs += std::abs(q0 + A * std::cos(2 * kPi * (b + 0.5) / 1000)) / 1000;
+  EXPECT_NEAR(double(g["normalised_flux"]), q0 / mean_abs, 0.01 * q0 / mean_abs);
+  // the column's u has no mean: its flux is the noise's, sigma / sqrt(blocks) per node
+  EXPECT_NEAR(double(g["flux_column_m2_per_s"]), 0.0, 4 * su / std::sqrt(2.0 * B * N) * 0.02 * K);
+  // k at the still-water node: 1.4 (s_u^2 + s_w^2) / 2, halved by the two-sample blocks,
+  // times (N-1)/N; its relative standard error is about sqrt(2 / (B N)) = 2.5 %
+  const double k_expected = 1.4 * 0.5 * (su * su + sw * sw) / 2 * (N - 1.0) / N;
+  EXPECT_NEAR(double(g["k_swl_m2_per_s2"]), k_expected, 0.08 * k_expected);
+  EXPECT_NEAR(double(g["eta_ens_rms_m"]), 0.05 / std::sqrt(2.0), 0.005 * 0.05);
+  EXPECT_NEAR(double(g["U_ens_rms_m_per_s"]), 0.3 / std::sqrt(2.0), 0.005 * 0.3);
+  // white noise: a flat spectrum
+  EXPECT_NEAR(double(g["slope_u"]), 0.0, 0.3);
+  EXPECT_NEAR(double(g["slope_w"]), 0.0, 0.3);
+  for (const char* file : {"G1_phase.csv", "G1_profile.csv", "G1_spectrum.csv", "turbulence.csv"})
+    EXPECT_TRUE(fs::exists(run / "turbulence" / file)) << file;
+  // a gauge the file does not hold is an input error
+  EXPECT_EQ(surfsph::testing::run_surfsph("turbulence " + run.string() + " --gauges G9").code, 2);
 }

@@ -35,12 +35,14 @@ void write_grid_vti(const std::filesystem::path& file, const grid::NodeFields& f
     img->GetPointData()->AddArray(a);
     units->InsertNextValue(nf.name + "=" + nf.units);
   }
-  vtkNew<vtkDoubleArray> ks;
-  ks->SetName("kernel_sum");
-  ks->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i) ks->SetValue(i, f.kernel_sum[i]);
-  img->GetPointData()->AddArray(ks);
-  units->InsertNextValue("kernel_sum=1");
+  if (f.kernel_sum.size() == n) {  // fields that were not projected (phase statistics) have none
+    vtkNew<vtkDoubleArray> ks;
+    ks->SetName("kernel_sum");
+    ks->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) ks->SetValue(i, f.kernel_sum[i]);
+    img->GetPointData()->AddArray(ks);
+    units->InsertNextValue("kernel_sum=1");
+  }
 
   vtkNew<vtkUnsignedCharArray> state, ghost;
   state->SetName("state");
