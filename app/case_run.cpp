@@ -47,7 +47,17 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   e.dt = estimate_dt(c);
   e.steps = std::ceil((c.settle + c.t_end) / e.dt);
   e.force_evaluations = 2.0 * e.steps * double(e.fluid + e.walls);
+  e.rate = expected_rate(c.solver);
+  e.wall_s = e.force_evaluations / e.rate;
   return e;
+}
+
+double expected_rate(const sph::SolverConfig& s) {
+  double rate = 5.5e6;
+  if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.83;
+  if (s.xsph_eps > 0) rate *= 0.85;
+  if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.46;
+  return rate;
 }
 
 void ensure_writable(const std::filesystem::path& dir) {

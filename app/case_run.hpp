@@ -82,7 +82,14 @@ struct CaseEstimate {
   std::size_t fluid = 0, walls = 0;
   double h = 0, c0 = 0, dt = 0;
   double steps = 0, force_evaluations = 0;
+  double rate = 0;    // expected force evaluations per second on 2 cores (expected_rate)
+  double wall_s = 0;  // force_evaluations / rate
 };
+// Force evaluations per second to expect on this machine's 2 cores for a scheme, from the
+// benchmarks (README, "Speed"): 5.5 M for the plain scheme (dam break, 80 k particles),
+// x 0.83 with density diffusion and x 0.85 with XSPH (surfsph-bench terms), x 0.46 with
+// the SPS closure and its second neighbour pass (the 10 mm flume: 2.1 M measured).
+double expected_rate(const sph::SolverConfig& s);
 CaseEstimate estimate(const cases::CaseConfig& c);
 double estimate_dt(const cases::CaseConfig& c);  // the time step at rest
 

@@ -50,8 +50,7 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
   if (c.settle > 0) std::snprintf(settle, sizeof settle, " after settling %.3g s", c.settle);
   std::printf("  cost           >= %.4g steps to t_end = %.4g s%s, %.4g force evaluations\n", e.steps, c.t_end, settle,
               e.force_evaluations);
-  const double rate = 4.5e6;  // force evaluations per second on 2 cores, as bench/ measures (README)
-  std::printf("                 about %.3g s of wall time at %.1e force evaluations/s (2 cores)\n", e.force_evaluations / rate, rate);
+  std::printf("                 about %.3g s of wall time at %.2g force evaluations/s (2 cores, this scheme)\n", e.wall_s, e.rate);
   if (c.wavemaker.enabled) {
     const cases::WavemakerConfig& w = c.wavemaker;
     const double k = sph::wavenumber(w.period, w.depth, c.solver.g);

@@ -113,3 +113,17 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
   EXPECT_GE(g1.waves, 2u);
   EXPECT_NEAR(g1.H_m, 0.105, 0.1 * 0.105);
 }
+
+// `surfsph check`'s cost estimate against measured runs on this machine (README): the
+// 10 mm flume (laminar + SPS, Fourtakas diffusion) took 4 172 s at 2.11 M force
+// evaluations/s on 2 threads; the plain dam-break scheme runs at 5.2-6.3 M/s at 80 k
+// particles. The estimate assumed 4.5 M/s for every scheme and said 1 880 s for the flume.
+TEST(Estimate, CostFollowsTheScheme) {
+  const cases::CaseConfig flume = surfsph::testing::load_project_case("sf05.toml");
+  const app::CaseEstimate e = app::estimate(flume);
+  EXPECT_NEAR(e.rate, 2.11e6, 0.05 * 2.11e6);
+  EXPECT_NEAR(e.wall_s, 4172.0, 0.15 * 4172.0);
+  const cases::CaseConfig dam = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
+  EXPECT_GT(app::expected_rate(dam.solver), 5.2e6);
+  EXPECT_LT(app::expected_rate(dam.solver), 6.3e6);
+}
