@@ -45,7 +45,7 @@ std::vector<std::filesystem::path> export_gauges_csv(const std::filesystem::path
     std::vector<std::string> header{"t_s"};
     std::vector<grid::SeriesData> cols;
     for (const auto& [series, column] : scalars)
-      if (series != std::string("Q") || r.has(g + "/Q")) {
+      if (r.has(g + "/" + series)) {
         header.push_back(column);
         cols.push_back(r.read(g + "/" + series));
       }

@@ -78,6 +78,7 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
   TurbulenceReport report;
   report.period_s = period;
   nlohmann::json jg = nlohmann::json::array();
+  bool column_fluxes_only = false;  // a gauge file from before Q existed
   for (const std::string& name : names) {
     const std::string grp = "gauges/" + name;
     for (const char* f : {"u", "w"})
@@ -148,8 +149,7 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     } else {
       g.flux_m2_s = g.flux_column_m2_s;
       g.normalised_flux = g.normalised_flux_column;
-      if (report.notes.empty() || report.notes.back().find("no Q") == std::string::npos)
-        report.notes.push_back(h5_file.string() + " has no Q (written before it existed): the fluxes are the column's");
+      column_fluxes_only = true;
     }
     g.k_swl = node[swl_node].k_mean;
     g.k_max_column = 0;
@@ -197,6 +197,8 @@ TurbulenceReport turbulence_command(const TurbulenceRequest& rq) {
     }
     report.gauges.push_back(g);
   }
+  if (column_fluxes_only)
+    report.notes.push_back(h5_file.string() + " has no Q (written before it existed): the fluxes are the column's");
   std::stable_sort(report.gauges.begin(), report.gauges.end(), [](const auto& a, const auto& b) { return a.x_m < b.x_m; });
 
   {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph/kernels.hpp"
+
 namespace surfsph::coupling {
 
 GaugeColumn make_column(const GaugeSpec& g, double z_bed, double z_top, double dz) {
@@ -63,15 +65,6 @@ void for_fluid_near_gauges(const std::vector<GaugeColumn>& gauges, const sph::Pa
   }
 }
 
-// The 1-D cubic B-spline (M4), normalised over the line: support 2h.
-double cubic_spline_1d(double r, double h) {
-  const double q = std::abs(r) / h;
-  const double c = 2.0 / (3.0 * h);
-  if (q < 1) return c * (1 - 1.5 * q * q + 0.75 * q * q * q);
-  if (q < 2) return c * 0.25 * (2 - q) * (2 - q) * (2 - q);
-  return 0;
-}
-
 }  // namespace
 
 std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx) {
@@ -82,9 +75,12 @@ std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, 
 }
 
 std::vector<double> volume_fluxes(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double h, double rho0) {
+  // the solver's cubic spline, renormalised over the line: 2/(3h) in 1-D for 10/(7 pi h^2)
+  const sph::CubicSpline kernel(h);
+  const double to_1d = 2.0 / (3.0 * h) / kernel.alpha;
   std::vector<double> q(gauges.size(), 0.0);
-  for_fluid_near_gauges(gauges, P, 2 * h, [&](std::size_t g, std::size_t a) {
-    q[g] += P.m[a] / rho0 * P.u[a] * cubic_spline_1d(P.x[a] - gauges[g].x, h);
+  for_fluid_near_gauges(gauges, P, kernel.support(), [&](std::size_t g, std::size_t a) {
+    q[g] += P.m[a] / rho0 * P.u[a] * to_1d * kernel.W(std::abs(P.x[a] - gauges[g].x));
   });
   return q;
 }
