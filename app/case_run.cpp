@@ -52,11 +52,13 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   return e;
 }
 
+// Calibrated on this machine's 2 cores (2026-12-13): `surfsph-bench terms` for the factors,
+// the 10 mm flume's first 0.4 s (3.2 M/s) for SPS, which costs more there than in the dam break.
 double expected_rate(const sph::SolverConfig& s) {
-  double rate = 5.5e6;
-  if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.83;
-  if (s.xsph_eps > 0) rate *= 0.85;
-  if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.46;
+  double rate = 6.0e6;
+  if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.73;
+  if (s.xsph_eps > 0) rate *= 0.84;
+  if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.73;
   return rate;
 }
 
@@ -234,6 +236,12 @@ void CaseRun::settle() {
   if (cfg_.settle <= 0) return;
   // relax the lattice start with damped velocities, u <- u exp(-dt/tau), then start the clock
   if (opt_.progress) std::fprintf(stderr, "[surfsph] settling for %.3g s (damping time %.3g s)\n", cfg_.settle, cfg_.settle_damping_time);
+  const double t0 = now_s();
+  struct Clock {  // every way out of the loop records the wall time
+    double& wall; double t0;
+    ~Clock() { wall = now_s() - t0; }
+  } clock{settle_wall_, t0};
+  double next_settle_log = 10.0;
   while (sim_->time() < cfg_.settle) {
     // a stop or a blow-up before the clock starts leaves nothing to continue: no checkpoint
     if (opt_.stop && *opt_.stop) { settle_failure_ = "interrupted"; return; }
@@ -243,6 +251,11 @@ void CaseRun::settle() {
       return;
     }
     sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
+    if (opt_.progress && now_s() - t0 >= next_settle_log) {  // a fine settle can take minutes: say so
+      next_settle_log += 10.0;
+      std::fprintf(stderr, "[surfsph] settling: t=%.4f/%.4g s step=%lld wall=%.1f s\n", sim_->time(), cfg_.settle,
+                   static_cast<long long>(sim_->steps()), now_s() - t0);
+    }
   }
   progress_.settle_steps = sim_->steps();
   sim_->damp_velocities(0.0);
@@ -549,7 +562,7 @@ RunResult CaseRun::run() {
     }
   }
   if (last_checkpoint_step_ >= 0 && settle_failure_.empty()) r.checkpoint = (opt_.out_dir / "checkpoint.h5").string();
-  r.wall_s = progress_.wall_s + segment_wall;
+  r.wall_s = progress_.wall_s + segment_wall + (settle_failure_.empty() ? 0.0 : settle_wall_);
   r.output_wall_s = progress_.output_wall_s + output_wall_;
   r.coupling_wall_s = progress_.coupling_wall_s + (coupler_ ? coupler_->wall_s() : 0.0);
   r.grid_samples = progress_.grid_samples;

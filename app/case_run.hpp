@@ -143,6 +143,7 @@ class CaseRun {
   std::int64_t last_checkpoint_step_ = -1;
   double segment_t0_ = 0;
   std::string settle_failure_;  // "interrupted" or "failed: ..." before the clock started
+  double settle_wall_ = 0;      // wall s of the settling (counted only where it stopped the run: its steps are then the run's)
   struct SettleStopped {};
   // the Eulerian side (absent when the case has neither grid nor gauges)
   std::optional<coupling::Coupler> coupler_;

@@ -69,6 +69,9 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     arr("id", as_doubles(P.id), "1");
     arr("moving", as_doubles(P.moving), "1 paddle, 0 fixed");
     arr("rest_x", P.rest_x, "m");
+    if (P.tau_xx.size() == n) {  // SPS: the lagged stress, so that a restart continues bit for bit
+      arr("tau_xx", P.tau_xx, "m^2/s^2"); arr("tau_xz", P.tau_xz, "m^2/s^2"); arr("tau_zz", P.tau_zz, "m^2/s^2");
+    }
 
     const RunProgress& r = c.progress;
     const std::pair<const char*, double> counters[] = {
@@ -126,6 +129,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     const auto kind = arr("kind"), id = arr("id"), moving = arr("moving");
     for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&P.z, &P.u, &P.w, &P.rho, &P.m, &P.nx, &P.nz, &P.rest_x, &kind, &id, &moving})
       if (v->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
+    if (f.has("particles/tau_xx")) {
+      P.tau_xx = arr("tau_xx"); P.tau_xz = arr("tau_xz"); P.tau_zz = arr("tau_zz");
+      for (const std::vector<double>* v : {&P.tau_xx, &P.tau_xz, &P.tau_zz})
+        if (v->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
+    }
     for (std::size_t a = 0; a < n; ++a) {
       P.kind.push_back(static_cast<sph::Kind>(static_cast<int>(kind[a])));
       P.id.push_back(static_cast<std::uint32_t>(id[a]));

@@ -17,7 +17,8 @@ struct Variant {
 };
 
 // (a) the case as it is (artificial viscosity, no density diffusion, no XSPH), then one
-// term added at a time, then the laminar viscosity with both extras.
+// term added at a time, then the laminar viscosity with both extras, then the flume's scheme
+// (laminar + SPS + Fourtakas).
 std::vector<Variant> variants() {
   using sph::DensityTreatment;
   using sph::ViscosityType;
@@ -34,6 +35,11 @@ std::vector<Variant> variants() {
          s.viscosity = ViscosityType::laminar;
          s.density = DensityTreatment::fourtakas2019;
          s.xsph_eps = 0.5;
+       }},
+      {"(e) laminar+sps + fourtakas2019",
+       [](sph::SolverConfig& s) {
+         s.viscosity = ViscosityType::laminar_sps;
+         s.density = DensityTreatment::fourtakas2019;
        }},
   };
 }

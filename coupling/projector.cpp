@@ -97,7 +97,7 @@ void Projector::stencil(const ParticleSource& src, double xn, double zn, NodeSte
 
 void Projector::project(const ParticleSource& src, const std::vector<std::uint8_t>& solid,
                         const std::vector<ParticleField>& fields, grid::NodeFields& out) const {
-  if (!src.cells || src.cells->cell_size() < support() * (1 - 1e-12))
+  if (!src.cells || src.cells->reach_radius() < support() * (1 - 1e-12))
     throw std::invalid_argument("projector: the cell list's cells are smaller than the kernel support");
   if (!solid.empty() && solid.size() != out.spec.nodes()) throw std::invalid_argument("projector: solid mask has the wrong size");
   if (kernel_ == sph::KernelType::cubic)

@@ -5,8 +5,10 @@
 
 namespace surfsph::grid {
 
-CellList::CellList(const Box& box, double cell_size) : box_(box), cell_size_(cell_size), inv_cell_(1.0 / cell_size) {
+CellList::CellList(const Box& box, double cell_size, int reach)
+    : box_(box), cell_size_(cell_size), inv_cell_(1.0 / cell_size), reach_(reach) {
   if (!(cell_size > 0)) throw std::invalid_argument("CellList: cell size must be positive");
+  if (reach < 1) throw std::invalid_argument("CellList: reach must be at least 1");
   nx_ = std::max(1, static_cast<int>(std::ceil((box.x_max - box.x_min) * inv_cell_)));
   nz_ = std::max(1, static_cast<int>(std::ceil((box.z_max - box.z_min) * inv_cell_)));
   start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);

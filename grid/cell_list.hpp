@@ -2,12 +2,15 @@
 // grid/: the bottom layer of surfsph.
 //
 // CellList is the one linked-cell list of the project: the solver's neighbour search and
-// (later) the particle-to-grid projection both walk it. Square cells of side >= the kernel
-// support over a fixed box; particles outside the box are clamped into the edge cells,
+// the particle-to-grid projection both walk it. Square cells over a fixed box; a query looks
+// `reach` cells either side, so a cell of side >= radius / reach finds every neighbour (the
+// solver uses cells of half the support and reach 2: 25 h^2 of candidates for the 4 pi h^2
+// of the support, against 36 h^2 with 3 x 3 cells of the full support); particles outside the box are clamped into the edge cells,
 // which only merges cells and so never hides a neighbour.
 //
 // The list is built with a stable counting sort, so the neighbour order (and therefore
 // every gather-style sum over neighbours) is the same whatever the thread count.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -22,8 +25,8 @@ struct Box {
 class CellList {
  public:
   CellList() = default;
-  // `cell_size` must be at least the interaction radius.
-  CellList(const Box& box, double cell_size);
+  // `cell_size` must be at least the interaction radius divided by `reach`.
+  CellList(const Box& box, double cell_size, int reach = 1);
 
   // Sorts the point indices by cell. Points with skip[i] != 0 (if given) are left out.
   void build(std::span<const double> x, std::span<const double> z,
@@ -33,13 +36,13 @@ class CellList {
   int cell_z(double z) const { return clamp_index(static_cast<int>(std::floor((z - box_.z_min) * inv_cell_)), nz_); }
   int cell_of(double x, double z) const { return cell_z(z) * nx_ + cell_x(x); }
 
-  // Calls f(j) for every indexed point j in the 3x3 cells around (x, z), cell by cell in
-  // a fixed order: candidates, not yet filtered by distance.
+  // Calls f(j) for every indexed point j in the (2 reach + 1)^2 cells around (x, z), cell by
+  // cell in a fixed order: candidates, not yet filtered by distance.
   template <class F>
   void for_each_candidate(double x, double z, F&& f) const {
     const int cx = cell_x(x), cz = cell_z(z);
-    const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
-    const int z0 = cz > 0 ? cz - 1 : 0, z1 = cz + 1 < nz_ ? cz + 1 : nz_ - 1;
+    const int x0 = std::max(cx - reach_, 0), x1 = std::min(cx + reach_, nx_ - 1);
+    const int z0 = std::max(cz - reach_, 0), z1 = std::min(cz + reach_, nz_ - 1);
     for (int jz = z0; jz <= z1; ++jz) {
       // cells of one row are contiguous in the sorted order: one range per row
       const int first = start_[jz * nx_ + x0], last = start_[jz * nx_ + x1 + 1];
@@ -65,6 +68,7 @@ class CellList {
   int nx() const { return nx_; }
   int nz() const { return nz_; }
   double cell_size() const { return cell_size_; }
+  double reach_radius() const { return cell_size_ * reach_; }  // the largest radius a query covers
   const Box& box() const { return box_; }
 
  private:
@@ -72,6 +76,7 @@ class CellList {
   Box box_;
   double cell_size_ = 1, inv_cell_ = 1;
   int nx_ = 1, nz_ = 1;
+  int reach_ = 1;
   std::vector<int> start_;   // nx*nz + 1 offsets into sorted_
   std::vector<int> sorted_;  // point indices, by cell
   std::vector<int> cell_index_;  // scratch: cell of each point

@@ -8,10 +8,10 @@ namespace surfsph::sph {
 
 struct ArtificialViscosityMonaghan1992 {
   static constexpr bool active = true;
-  double alpha, h, eta2;
+  double alpha, h;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
     // branch-free: receding pairs (u_ab·r_ab >= 0) get mu = 0, so Π = 0
-    const double mu = h * std::min(q.u_dot_r(), 0.0) / (q.r2 + eta2);
+    const double mu = h * std::min(q.u_dot_r(), 0.0) * q.inv_r2e;
     const double pi_ab = -alpha * 0.5 * (s.cs + P.cs[q.b]) * mu / (0.5 * (s.rho + P.rho[q.b]));
     const double f = -P.m[q.b] * pi_ab * q.F;
     acc.ax += f * q.rx;

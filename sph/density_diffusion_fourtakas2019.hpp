@@ -10,7 +10,6 @@ namespace surfsph::sph {
 struct DensityDiffusionFourtakas2019 {
   static constexpr bool active = true;
   double coef;  // 2 δ h c0
-  double eta2;
   double rho0, g_over_c0sq_gamma;  // rho0 g / B = gamma g / c0^2
   double inv_gamma;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
@@ -19,7 +18,7 @@ struct DensityDiffusionFourtakas2019 {
     const double e = g_over_c0sq_gamma * q.rz;  // q.rz = z_a - z_b
     const double rho_h = rho0 * inv_gamma * e * (1.0 + 0.5 * (inv_gamma - 1.0) * e);
     const double drho = (P.rho[q.b] - s.rho) - rho_h;
-    acc.drho -= coef * drho * q.r2 * q.F / (q.r2 + eta2) * P.m[q.b] / P.rho[q.b];
+    acc.drho -= coef * drho * q.r2 * q.F * q.inv_r2e * P.vol[q.b];
   }
 };
 

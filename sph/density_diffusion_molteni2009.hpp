@@ -10,10 +10,9 @@ namespace surfsph::sph {
 struct DensityDiffusionMolteni2009 {
   static constexpr bool active = true;
   double coef;  // 2 δ h c0
-  double eta2;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
     // r_ba·∇_a W = -r^2 F
-    acc.drho -= coef * (P.rho[q.b] - s.rho) * q.r2 * q.F / (q.r2 + eta2) * P.m[q.b] / P.rho[q.b];
+    acc.drho -= coef * (P.rho[q.b] - s.rho) * q.r2 * q.F * q.inv_r2e * P.vol[q.b];
   }
 };
 

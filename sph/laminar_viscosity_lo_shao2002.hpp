@@ -7,9 +7,9 @@ namespace surfsph::sph {
 
 struct LaminarViscosityLoShao2002 {
   static constexpr bool active = true;
-  double nu, eta2;
+  double nu;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
-    const double f = P.m[q.b] * 4.0 * nu * q.r2 * q.F / ((s.rho + P.rho[q.b]) * (q.r2 + eta2));
+    const double f = P.m[q.b] * 4.0 * nu * q.r2 * q.F * q.inv_r2e / (s.rho + P.rho[q.b]);
     acc.ax += f * q.ux;
     acc.az += f * q.uz;
   }

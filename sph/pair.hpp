@@ -12,18 +12,20 @@ namespace surfsph::sph {
 struct ParticleView {
   const double *x, *z, *u, *w, *rho, *m, *nx, *nz;
   const double *p, *prho2, *cs;  // pressure, P/rho^2, sound speed: derived once per evaluation
+  const double *vol, *inv_rho;   // m/rho and 1/rho: derived once per evaluation (no division per pair)
   const Kind* kind;
-  const double *tau_xx = nullptr, *tau_xz = nullptr, *tau_zz = nullptr;  // SPS stress / rho (if computed)
+  const double *tau_xx = nullptr, *tau_xz = nullptr, *tau_zz = nullptr;  // SPS stress / rho of the previous evaluation (SPS only)
 };
 
 struct Self {  // particle a
   int a;
-  double x, z, u, w, rho, p, prho2, cs;
+  double x, z, u, w, rho, p, prho2, cs, inv_rho;
 };
 
 struct Pair {  // r_ab = r_a - r_b, u_ab = u_a - u_b, grad_a W_ab = (rx, rz) * F
   int b;
   double rx, rz, r2, r, F, ux, uz;
+  double inv_r2e;  // 1 / (r^2 + eta^2), eta^2 = 0.01 h^2: every 1/r^2 term shares this one division
   double u_dot_r() const { return ux * rx + uz * rz; }
 };
 

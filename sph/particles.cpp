@@ -19,6 +19,8 @@ void index_particles(const Particles& P, grid::CellList& cells, std::vector<std:
 
 void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) apply(*a, order, scratch_);
+  for (auto* a : {&tau_xx, &tau_xz, &tau_zz})
+    if (a->size() == size()) apply(*a, order, scratch_);
   std::vector<std::uint8_t> sm;
   apply(moving, order, sm);
   std::vector<Kind> sk;

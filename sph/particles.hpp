@@ -27,6 +27,11 @@ struct Particles {
   // particles sit at rest_x + X(t); 0 = fixed
   std::vector<std::uint8_t> moving;
   std::vector<double> rest_x;
+  // SPS stress / rho (m^2/s^2) from the previous force evaluation's velocity gradient, used
+  // by the next one (the lag DualSPHysics uses: one neighbour pass per evaluation instead of
+  // two). Empty without SPS, and empty means "not known yet": the scheme then computes it
+  // from the current state with a pass of its own.
+  std::vector<double> tau_xx, tau_xz, tau_zz;
 
   std::size_t size() const { return x.size(); }
 
@@ -58,11 +63,18 @@ void index_particles(const Particles& P, grid::CellList& cells, std::vector<std:
 struct Rates {
   std::vector<double> ax, az, drho;
   std::vector<double> xu, xw;  // XSPH velocity correction (zero when XSPH is off)
+  std::vector<double> tau_xx, tau_xz, tau_zz;  // SPS: the stress this evaluation's gradient gives (else empty)
   double acc_max = 0;          // max |a| over fluid particles
   double dt_cv_min = 0;        // min h / (c + max_b |h u_ab.r_ab / (r_ab^2 + eta^2)|)
   void resize(std::size_t n) {
     ax.assign(n, 0); az.assign(n, 0); drho.assign(n, 0); xu.assign(n, 0); xw.assign(n, 0);
   }
 };
+
+// After an evaluation: the stress it computed becomes the particles' (used by the next one).
+inline void adopt_stress(Particles& P, Rates& R) {
+  if (R.tau_xx.size() != P.size()) return;
+  P.tau_xx.swap(R.tau_xx); P.tau_xz.swap(R.tau_xz); P.tau_zz.swap(R.tau_zz);
+}
 
 }  // namespace surfsph::sph

@@ -34,7 +34,6 @@ std::string name_of(const T&) {
 
 std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (!(c.h > 0)) throw std::invalid_argument("make_scheme: h must be positive");
-  const double eta2 = 0.01 * c.h * c.h;
   const double diff_coef = 2.0 * c.delta * c.h * c.c0;
 
   using KernelV = std::variant<CubicSpline, Wendland>;
@@ -43,14 +42,14 @@ std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   using WallV = std::variant<BoundaryDynamicCrespo2007, BoundaryRepulsiveMonaghanKos1999>;
 
   KernelV kernel = c.kernel == KernelType::cubic ? KernelV{CubicSpline(c.h)} : KernelV{Wendland(c.h)};
-  ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h, eta2}};
-  if (c.viscosity == ViscosityType::laminar) visc = LaminarViscosityLoShao2002{c.nu, eta2};
+  ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h}};
+  if (c.viscosity == ViscosityType::laminar) visc = LaminarViscosityLoShao2002{c.nu};
   if (c.viscosity == ViscosityType::laminar_sps)
-    visc = LaminarSps{{c.nu, eta2}, {std::pow(c.sps_cs * c.dx, 2), c.sps_ci * c.dx * c.dx}};
+    visc = LaminarSps{{c.nu}, {std::pow(c.sps_cs * c.dx, 2), c.sps_ci * c.dx * c.dx}};
   DiffV diff = NoTerm{};
-  if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef, eta2};
+  if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef};
   if (c.density == DensityTreatment::fourtakas2019)
-    diff = DensityDiffusionFourtakas2019{diff_coef, eta2, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
+    diff = DensityDiffusionFourtakas2019{diff_coef, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
   WallV wall = c.wall == WallType::dynamic ? WallV{BoundaryDynamicCrespo2007{}}
                                            : WallV{BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0}};
   const bool xsph_on = c.xsph_eps > 0.0;

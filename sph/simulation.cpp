@@ -7,7 +7,7 @@ namespace surfsph::sph {
 
 Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box)
     : cfg_(cfg), P_(std::move(particles)), box_(box), scheme_(make_scheme(cfg)),
-      cells_(box, scheme_->support()), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
+      cells_(box, 0.5 * scheme_->support(), 2), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
   resort();
 }
 
@@ -37,6 +37,8 @@ void Simulation::rollback() {
   const SymplecticIntegrator::State& s = integrator_.state_before();
   if (s.x.size() != P_.size()) return;  // no step taken yet
   P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
+  // the stress came from the failed step: recomputed from the restored state when needed
+  P_.tau_xx.clear(); P_.tau_xz.clear(); P_.tau_zz.clear();
   for (const LostParticle& l : report_.lost)
     for (std::size_t a = 0; a < P_.size(); ++a)
       if (P_.id[a] == l.id) P_.kind[a] = Kind::fluid;

@@ -6,8 +6,9 @@
 // with S_ij from the SPH velocity gradient grad u_a = sum_b V_b (u_b - u_a) grad_a W_ab over
 // every neighbour (walls and the paddle with their own velocities), and in the momentum
 // equation du_a/dt += sum_b m_b (tau_a / rho_a^2 + tau_b / rho_b^2) . grad_a W_ab.
-// The scheme computes tau (stored as tau/rho) for every fluid particle in a pass before
-// the forces; wall particles carry none.
+// The stress lags one force evaluation, as in DualSPHysics: each evaluation gathers grad u
+// alongside the forces and leaves tau (stored as tau/rho) in the particles for the next one,
+// so SPS costs no neighbour pass of its own; wall particles carry none.
 #include <cmath>
 
 #include "sph/laminar_viscosity_lo_shao2002.hpp"
@@ -32,7 +33,7 @@ struct SpsDalrympleRogers2006 {
 
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
     const int a = s.a, b = q.b;
-    const double ia = 1.0 / s.rho, ib = 1.0 / P.rho[b];  // tau/rho^2 = (tau/rho) / rho
+    const double ia = s.inv_rho, ib = P.inv_rho[b];  // tau/rho^2 = (tau/rho) / rho
     const double txx = P.tau_xx[a] * ia + P.tau_xx[b] * ib, txz = P.tau_xz[a] * ia + P.tau_xz[b] * ib,
                  tzz = P.tau_zz[a] * ia + P.tau_zz[b] * ib;
     const double gx = q.F * q.rx, gz = q.F * q.rz, mb = P.m[b];
@@ -45,7 +46,7 @@ struct SpsDalrympleRogers2006 {
 // gets when a case asks for "laminar+sps".
 struct LaminarSps {
   static constexpr bool active = true;
-  static constexpr bool needs_stress = true;  // the scheme fills tau before the forces
+  static constexpr bool needs_stress = true;  // the scheme keeps tau (lagged one evaluation)
   LaminarViscosityLoShao2002 laminar;
   SpsDalrympleRogers2006 sps;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {

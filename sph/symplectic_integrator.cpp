@@ -15,6 +15,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
 
   index_particles(P, cells, skip_);
   scheme.evaluate(P, cells, rates_);
+  adopt_stress(P, rates_);
   double dt = cfg_.fixed_dt;
   if (dt <= 0.0) {
     const double dt_f = rates_.acc_max > 0 ? std::sqrt(cfg_.h / rates_.acc_max) : 1e30;
@@ -41,6 +42,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
 
   index_particles(P, cells, skip_);
   scheme.evaluate(P, cells, rates_);
+  adopt_stress(P, rates_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     if (P.kind[a] == Kind::lost) continue;

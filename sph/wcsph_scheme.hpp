@@ -32,25 +32,39 @@ class WcsphScheme final : public Scheme {
   void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) override {
     const int n = static_cast<int>(P.size());
     derive(P);
-    if constexpr (has_stress) sps_stress(P, cells);
     R.resize(n);
-    const ParticleView V = view(P);
+    ParticleView V = view(P);
+    if constexpr (has_stress) {
+      // the stress of the previous evaluation (lagged by one, as in DualSPHysics); a first
+      // evaluation, a restart without it or a rollback computes it from this state
+      if (P.tau_xx.size() != P.size()) {
+        sps_stress(P, cells, boot_xx_, boot_xz_, boot_zz_);
+        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();
+      } else {
+        V.tau_xx = P.tau_xx.data(); V.tau_xz = P.tau_xz.data(); V.tau_zz = P.tau_zz.data();
+      }
+      R.tau_xx.resize(n); R.tau_xz.resize(n); R.tau_zz.resize(n); nu_t_.resize(n);
+    }
     const double radius = kernel_.support();
     double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(max : acc2_max) reduction(min : dt_cv)
+    // dynamic: wall particles cost far less than fluid ones, and they are unevenly spread
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : acc2_max) reduction(min : dt_cv)
     for (int a = 0; a < n; ++a) {
       const Kind ka = P.kind[a];
+      if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
       if (ka == Kind::lost) continue;
       if (ka == Kind::wall && !Wall::wall_density_evolves) continue;
-      const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a]};
+      const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
       Acc acc;
+      VelocityGradient grad;
       cells.for_each_neighbour(s.x, s.z, radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
         const Kind kb = V.kind[b];
         if (ka == Kind::wall && kb != Kind::fluid) return;
         const double r = std::sqrt(r2);
-        const Pair q{b, rx, rz, r2, r, kernel_.grad_factor(r), s.u - V.u[b], s.w - V.w[b]};
+        const Pair q{b, rx, rz, r2, r, kernel_.grad_factor(r), s.u - V.u[b], s.w - V.w[b], 1.0 / (r2 + eta2_)};
         if (ka == Kind::wall) { wall_.wall_side(V, s, q, acc); return; }
-        acc.mu_max = std::max(acc.mu_max, std::abs(h_ * q.u_dot_r() / (r2 + eta2_)));
+        if constexpr (has_stress) grad.add(V.vol[b] * q.F, q);  // for the next evaluation's SPS stress
+        acc.mu_max = std::max(acc.mu_max, std::abs(h_ * q.u_dot_r() * q.inv_r2e));
         if (kb == Kind::fluid) {
           Continuity{}(V, s, q, acc);
           PressureGradient{}(V, s, q, acc);
@@ -69,10 +83,13 @@ class WcsphScheme final : public Scheme {
         R.xw[a] = acc.xw;
         acc2_max = std::max(acc2_max, R.ax[a] * R.ax[a] + R.az[a] * R.az[a]);
         dt_cv = std::min(dt_cv, h_ / (s.cs + acc.mu_max));
+        if constexpr (has_stress)
+          visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, R.tau_xx[a], R.tau_xz[a], R.tau_zz[a], nu_t_[a]);
       }
     }
     R.acc_max = std::sqrt(acc2_max);
     R.dt_cv_min = dt_cv;
+    if constexpr (has_stress) { boot_xx_ = {}; boot_xz_ = {}; boot_zz_ = {}; }  // memory is scarce at 1 M particles
   }
 
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
@@ -116,7 +133,7 @@ class WcsphScheme final : public Scheme {
   // Pressure, P/rho^2 and sound speed once per particle, not once per pair.
   void derive(const Particles& P) {
     const int n = static_cast<int>(P.size());
-    p_.resize(n); prho2_.resize(n); cs_.resize(n);
+    p_.resize(n); prho2_.resize(n); cs_.resize(n); vol_.resize(n); inv_rho_.resize(n);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
       const double rho = P.rho[a];
@@ -124,31 +141,42 @@ class WcsphScheme final : public Scheme {
       p_[a] = has_p ? eos_.pressure(rho) : 0.0;
       prho2_[a] = p_[a] / (rho * rho);
       cs_[a] = eos_.sound_speed(rho);
+      inv_rho_[a] = 1.0 / rho;
+      vol_[a] = P.m[a] / rho;
     }
+
   }
   ParticleView view(const Particles& P) const {
     return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data(), P.m.data(), P.nx.data(), P.nz.data(),
-            p_.data(), prho2_.data(), cs_.data(), P.kind.data(), txx_.data(), txz_.data(), tzz_.data()};
+            p_.data(), prho2_.data(), cs_.data(), vol_.data(), inv_rho_.data(), P.kind.data()};
   }
 
   static constexpr bool has_stress = requires { Viscosity::needs_stress; };
 
-  // SPS: the velocity gradient of every fluid particle over all its neighbours, then tau/rho.
-  void sps_stress(const Particles& P, const grid::CellList& cells) {
+  // The velocity gradient of a fluid particle over all its neighbours (u_b - u_a = -u_ab).
+  struct VelocityGradient {
+    double ux = 0, uz = 0, wx = 0, wz = 0;
+    void add(double VF, const Pair& q) {
+      ux -= q.ux * VF * q.rx; uz -= q.ux * VF * q.rz;
+      wx -= q.uz * VF * q.rx; wz -= q.uz * VF * q.rz;
+    }
+  };
+
+  // SPS from the current state in a pass of its own: tau/rho of every fluid particle.
+  void sps_stress(const Particles& P, const grid::CellList& cells, std::vector<double>& txx, std::vector<double>& txz,
+                  std::vector<double>& tzz) {
     const int n = static_cast<int>(P.size());
-    txx_.assign(n, 0.0); txz_.assign(n, 0.0); tzz_.assign(n, 0.0); nu_t_.assign(n, 0.0);
+    txx.assign(n, 0.0); txz.assign(n, 0.0); tzz.assign(n, 0.0); nu_t_.assign(n, 0.0);
     const double radius = kernel_.support();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 256)
     for (int a = 0; a < n; ++a) {
       if (P.kind[a] != Kind::fluid) continue;
-      double ux = 0, uz = 0, wx = 0, wz = 0;
+      VelocityGradient grad;
       cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
-        const double VF = P.m[b] / P.rho[b] * kernel_.grad_factor(std::sqrt(r2));
-        const double du = P.u[b] - P.u[a], dw = P.w[b] - P.w[a];
-        ux += du * VF * rx; uz += du * VF * rz;
-        wx += dw * VF * rx; wz += dw * VF * rz;
+        const Pair q{b, rx, rz, r2, 0.0, 0.0, P.u[a] - P.u[b], P.w[a] - P.w[b], 0.0};
+        grad.add(vol_[b] * kernel_.grad_factor(std::sqrt(r2)), q);
       });
-      visc_.sps.stress(ux, uz, wx, wz, txx_[a], txz_[a], tzz_[a], nu_t_[a]);
+      visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, txx[a], txz[a], tzz[a], nu_t_[a]);
     }
   }
 
@@ -161,7 +189,9 @@ class WcsphScheme final : public Scheme {
   double h_, eta2_, g_;
   std::string desc_;
   std::vector<double> p_, prho2_, cs_, filtered_;
-  std::vector<double> txx_, txz_, tzz_, nu_t_;  // SPS (empty without it)
+  std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
+  std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
+  std::vector<double> boot_xx_, boot_xz_, boot_zz_;  // SPS stress of a first evaluation
 };
 
 }  // namespace surfsph::sph

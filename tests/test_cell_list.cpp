@@ -10,14 +10,19 @@
 using surfsph::grid::Box;
 using surfsph::grid::CellList;
 
-TEST(CellList, NeighboursEqualBruteForce) {
+// Cells of the full radius (reach 1, 3 x 3 cells) and of half or a third of it (reach 2
+// and 3, as the solver uses): the same neighbours as a brute-force search.
+class CellListReach : public ::testing::TestWithParam<int> {};
+TEST_P(CellListReach, NeighboursEqualBruteForce) {
+  const int reach = GetParam();
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> ux(-0.05, 1.05), uz(-0.05, 0.55);  // some outside the box
   const int n = 3000;
   std::vector<double> x(n), z(n);
   for (int i = 0; i < n; ++i) { x[i] = ux(rng); z[i] = uz(rng); }
   const double radius = 0.026;
-  CellList cells(Box{0, 0, 1, 0.5}, radius);
+  CellList cells(Box{0, 0, 1, 0.5}, radius / reach, reach);
+  EXPECT_DOUBLE_EQ(cells.reach_radius(), radius);
   cells.build(x, z);
   long pairs = 0;
   for (int a = 0; a < n; ++a) {
@@ -38,6 +43,7 @@ TEST(CellList, NeighboursEqualBruteForce) {
   }
   EXPECT_GT(pairs, n);  // the test actually exercised neighbours
 }
+INSTANTIATE_TEST_SUITE_P(Reach, CellListReach, ::testing::Values(1, 2, 3));
 
 TEST(CellList, SkippedPointsAreNotIndexedAndOrderIsStable) {
   std::vector<double> x{0.1, 0.1, 0.5, 0.11}, z{0.1, 0.1, 0.1, 0.1};

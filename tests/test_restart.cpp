@@ -30,9 +30,10 @@ namespace {
 const std::string kCase = surfsph::testing::source_path("cases/dambreak_lobovsky.toml").string();
 // 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a
 // multiple of the re-sorting period, 20), a grid series beside the .vti files, and the online
-// phase statistics of the grid over a nominal 0.05 s period (their sums go into checkpoints)
+// phase statistics of the grid over a nominal 0.05 s period (their sums go into checkpoints),
+// and laminar + SPS viscosity, whose stress lags one evaluation and so is state a restart needs
 const std::string kSets =
-    " --set sph.dx=0.02 --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
+    " --set sph.dx=0.02 --set sph.viscosity='\"laminar+sps\"' --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
     " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1";
 
 using Result = surfsph::testing::ProgramResult;
@@ -107,6 +108,10 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(ca.particles.w, cb.particles.w);
   EXPECT_EQ(ca.particles.rho, cb.particles.rho);
   EXPECT_EQ(ca.particles.id, cb.particles.id);
+  EXPECT_EQ(ca.particles.tau_xz.size(), ca.particles.size()) << "the SPS stress is in the checkpoint";
+  EXPECT_EQ(ca.particles.tau_xx, cb.particles.tau_xx);
+  EXPECT_EQ(ca.particles.tau_xz, cb.particles.tau_xz);
+  EXPECT_EQ(ca.particles.tau_zz, cb.particles.tau_zz);
   for (const char* h5 : {"gauges.h5", "grid.h5"}) {
     std::map<std::string, grid::SeriesData> da, db;
     collect(grid::SeriesReader(a / h5), "/", da);

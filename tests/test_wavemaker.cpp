@@ -77,6 +77,25 @@ ramp_periods = 0.5
 [time]
 t_end = 0.5
 )";
+
+// A 0.3 m square lattice of fluid at spacing dx in simple shear u = gamma z, with laminar + SPS.
+struct ShearLattice {
+  sph::SolverConfig cfg;
+  sph::Particles P;
+  grid::CellList cells{{-0.1, -0.1, 0.4, 0.4}, 0.1};
+  ShearLattice(double dx, double gamma) {
+    cfg.dx = dx;
+    cfg.h = dx / 0.77;
+    cfg.viscosity = sph::ViscosityType::laminar_sps;
+    for (double z = 0.005; z < 0.3; z += dx)
+      for (double x = 0.005; x < 0.3; x += dx) {
+        P.add(sph::Kind::fluid, x, z, 1000 * dx * dx, 1000);
+        P.u.back() = gamma * z;
+      }
+    cells = grid::CellList({-0.1, -0.1, 0.4, 0.4}, 2 * cfg.h);
+    cells.build(P.x, P.z);
+  }
+};
 }  // namespace
 
 // The paddle in a run: its particles sit exactly at rest_x + X(t) with U(t); the bed runs on
@@ -141,18 +160,10 @@ TEST(Sps, SimpleShearStressAndEddyViscosity) {
   EXPECT_NEAR(tzz, txx, 1e-18);
   // the scheme's own gradient on a lattice in shear: nu_t within the lattice moment of
   // the Wendland gradient (3.3 %, see sph/vorticity_bonet_lok1999.hpp)
-  sph::SolverConfig cfg;
-  cfg.dx = dx;
-  cfg.h = dx / 0.77;
-  cfg.viscosity = sph::ViscosityType::laminar_sps;
-  sph::Particles P;
-  for (double z = 0.005; z < 0.3; z += dx)
-    for (double x = 0.005; x < 0.3; x += dx) {
-      P.add(sph::Kind::fluid, x, z, 1000 * dx * dx, 1000);
-      P.u.back() = gamma * z;
-    }
-  grid::CellList cells({-0.1, -0.1, 0.4, 0.4}, 2 * cfg.h);
-  cells.build(P.x, P.z);
+  ShearLattice L(dx, gamma);
+  sph::SolverConfig& cfg = L.cfg;
+  sph::Particles& P = L.P;
+  grid::CellList& cells = L.cells;
   auto scheme = sph::make_scheme(cfg);
   sph::Rates R;
   scheme->evaluate(P, cells, R);
@@ -164,4 +175,47 @@ TEST(Sps, SimpleShearStressAndEddyViscosity) {
   // and a scheme without SPS has none
   cfg.viscosity = sph::ViscosityType::laminar;
   EXPECT_EQ(sph::make_scheme(cfg)->eddy_viscosity(), nullptr);
+}
+
+// The SPS stress lags one force evaluation (as in DualSPHysics): an evaluation uses the
+// stress the previous one left in the particles and leaves its own. A first evaluation (no
+// stress yet) computes it from its own state, so evaluating one state twice gives the same
+// rates bit for bit; after the shear doubles, the next evaluation still uses the old stress
+// and leaves four times its tau_xz.
+TEST(Sps, StressLagsOneEvaluation) {
+  const double dx = 0.01, cs = 0.12, gamma = 3.0;
+  ShearLattice L(dx, gamma);
+  sph::SolverConfig& cfg = L.cfg;
+  sph::Particles& P = L.P;
+  grid::CellList& cells = L.cells;
+  auto scheme = sph::make_scheme(cfg);
+  auto interior = [&](std::size_t a) { return std::abs(P.x[a] - 0.15) < 0.1 && std::abs(P.z[a] - 0.15) < 0.1; };
+  const double txz_exact = std::pow(cs * dx * gamma, 2);  // nu_t gamma
+  sph::Rates R1, R2, R3, R4;
+  EXPECT_TRUE(P.tau_xz.empty());
+  scheme->evaluate(P, cells, R1);
+  sph::adopt_stress(P, R1);
+  ASSERT_EQ(P.tau_xz.size(), P.size());
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (interior(a)) EXPECT_NEAR(P.tau_xz[a] / txz_exact, 1.0, 0.07) << a;
+  scheme->evaluate(P, cells, R2);  // the same state, now with the stored stress
+  EXPECT_EQ(R1.ax, R2.ax);
+  EXPECT_EQ(R1.az, R2.az);
+  EXPECT_EQ(R1.drho, R2.drho);
+  sph::adopt_stress(P, R2);
+  for (double& u : P.u) u *= 2.0;
+  const std::vector<double> tau_before = P.tau_xz;
+  scheme->evaluate(P, cells, R3);  // uses tau_before
+  sph::adopt_stress(P, R3);
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (interior(a)) EXPECT_NEAR(P.tau_xz[a] / (4.0 * txz_exact), 1.0, 0.07) << a;
+  sph::Particles fresh = P;
+  fresh.tau_xx.clear(); fresh.tau_xz.clear(); fresh.tau_zz.clear();
+  scheme->evaluate(fresh, cells, R4);  // the stress of the doubled shear itself
+  double differ = 0, scale = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    differ = std::max(differ, std::abs(R3.ax[a] - R4.ax[a]));
+    scale = std::max(scale, std::abs(R4.ax[a]));
+  }
+  EXPECT_GT(differ, 1e-6 * scale) << "the lagged stress was not used";
 }
