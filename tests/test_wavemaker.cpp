@@ -197,7 +197,9 @@ TEST(Sps, StressLagsOneEvaluation) {
   sph::adopt_stress(P, R1);
   ASSERT_EQ(P.tau_xz.size(), P.size());
   for (std::size_t a = 0; a < P.size(); ++a)
-    if (interior(a)) EXPECT_NEAR(P.tau_xz[a] / txz_exact, 1.0, 0.07) << a;
+    if (interior(a)) {
+      EXPECT_NEAR(P.tau_xz[a] / txz_exact, 1.0, 0.07) << a;
+    }
   scheme->evaluate(P, cells, R2);  // the same state, now with the stored stress
   EXPECT_EQ(R1.ax, R2.ax);
   EXPECT_EQ(R1.az, R2.az);
@@ -208,7 +210,9 @@ TEST(Sps, StressLagsOneEvaluation) {
   scheme->evaluate(P, cells, R3);  // uses tau_before
   sph::adopt_stress(P, R3);
   for (std::size_t a = 0; a < P.size(); ++a)
-    if (interior(a)) EXPECT_NEAR(P.tau_xz[a] / (4.0 * txz_exact), 1.0, 0.07) << a;
+    if (interior(a)) {
+      EXPECT_NEAR(P.tau_xz[a] / (4.0 * txz_exact), 1.0, 0.07) << a;
+    }
   sph::Particles fresh = P;
   fresh.tau_xx.clear(); fresh.tau_xz.clear(); fresh.tau_zz.clear();
   scheme->evaluate(fresh, cells, R4);  // the stress of the doubled shear itself
