@@ -34,12 +34,13 @@ class WcsphScheme final : public Scheme {
     derive(P);
     R.resize(n);
     ParticleView V = view(P);
+    std::vector<double> boot_xx, boot_xz, boot_zz;  // SPS stress of a first evaluation (else empty)
     if constexpr (has_stress) {
       // the stress of the previous evaluation (lagged by one, as in DualSPHysics); a first
       // evaluation, a restart without it or a rollback computes it from this state
       if (P.tau_xx.size() != P.size()) {
-        sps_stress(P, cells, boot_xx_, boot_xz_, boot_zz_);
-        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();
+        sps_stress(P, cells, boot_xx, boot_xz, boot_zz);
+        V.tau_xx = boot_xx.data(); V.tau_xz = boot_xz.data(); V.tau_zz = boot_zz.data();
       } else {
         V.tau_xx = P.tau_xx.data(); V.tau_xz = P.tau_xz.data(); V.tau_zz = P.tau_zz.data();
       }
@@ -89,7 +90,6 @@ class WcsphScheme final : public Scheme {
     }
     R.acc_max = std::sqrt(acc2_max);
     R.dt_cv_min = dt_cv;
-    if constexpr (has_stress) { boot_xx_ = {}; boot_xz_ = {}; boot_zz_ = {}; }  // memory is scarce at 1 M particles
   }
 
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
@@ -191,7 +191,6 @@ class WcsphScheme final : public Scheme {
   std::vector<double> p_, prho2_, cs_, filtered_;
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
-  std::vector<double> boot_xx_, boot_xz_, boot_zz_;  // SPS stress of a first evaluation
 };
 
 }  // namespace surfsph::sph
