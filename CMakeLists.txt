@@ -8,7 +8,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O3 without -ffast-math: results must not depend on the thread count, and NaN checks must work.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=x86-64-v2 -DNDEBUG")
+# -fno-math-errno and -fno-trapping-math let the pair loop vectorise: they allow computing both
+# sides of a select (errno and FP traps are never used; no value changes, NaN checks still work).
+# The pair loop is SIMD: AVX2 + FMA (x86-64-v3) where the building machine runs it, else
+# x86-64-v2; SURFSPH_MARCH overrides.
+include(CheckCXXSourceRuns)
+set(SURFSPH_MARCH "" CACHE STRING "-march for the build (empty: x86-64-v3 if this machine runs it, else x86-64-v2)")
+if(SURFSPH_MARCH STREQUAL "")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        SURFSPH_HOST_HAS_AVX2)
+  if(SURFSPH_HOST_HAS_AVX2)
+    set(SURFSPH_MARCH_RESOLVED x86-64-v3)
+  else()
+    set(SURFSPH_MARCH_RESOLVED x86-64-v2)
+  endif()
+else()
+  set(SURFSPH_MARCH_RESOLVED ${SURFSPH_MARCH})
+endif()
+message(STATUS "surfsph: -march=${SURFSPH_MARCH_RESOLVED}")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${SURFSPH_MARCH_RESOLVED} -fno-math-errno -fno-trapping-math -DNDEBUG")
 
 option(SURFSPH_OPENMP "Build with OpenMP" ON)
 option(SURFSPH_TESTS "Build the tests" ON)

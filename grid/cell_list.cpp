@@ -8,7 +8,7 @@ namespace surfsph::grid {
 CellList::CellList(const Box& box, double cell_size, int reach)
     : box_(box), cell_size_(cell_size), inv_cell_(1.0 / cell_size), reach_(reach) {
   if (!(cell_size > 0)) throw std::invalid_argument("CellList: cell size must be positive");
-  if (reach < 1) throw std::invalid_argument("CellList: reach must be at least 1");
+  if (reach < 1 || reach > max_reach) throw std::invalid_argument("CellList: reach must be 1, 2 or 3");
   nx_ = std::max(1, static_cast<int>(std::ceil((box.x_max - box.x_min) * inv_cell_)));
   nz_ = std::max(1, static_cast<int>(std::ceil((box.z_max - box.z_min) * inv_cell_)));
   start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
@@ -33,6 +33,17 @@ void CellList::build(std::span<const double> x, std::span<const double> z, std::
   fill.assign(start_.begin(), start_.end() - 1);
   for (int i = 0; i < n; ++i)
     if (cell_index_[i] >= 0) sorted_[fill[cell_index_[i]]++] = i;
+  sorted_cell_.resize(indexed);
+  in_order_ = true;
+  for (int k = 0; k < indexed; ++k) {
+    sorted_cell_[k] = cell_index_[sorted_[k]];
+    in_order_ = in_order_ && sorted_[k] == k;
+  }
+}
+
+void CellList::renumber() {
+  for (int k = 0; k < static_cast<int>(sorted_.size()); ++k) sorted_[k] = k;
+  in_order_ = true;
 }
 
 }  // namespace surfsph::grid

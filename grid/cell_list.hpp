@@ -10,6 +10,11 @@
 //
 // The list is built with a stable counting sort, so the neighbour order (and therefore
 // every gather-style sum over neighbours) is the same whatever the thread count.
+//
+// A caller may re-order its own arrays to the list's order (`sorted()`) and then call
+// renumber(): sorted position k is point k from then on, so the candidates of a cell are
+// `2 reach + 1` contiguous index ranges of the caller's arrays (for_each_row), which the
+// solver's pair loop walks with SIMD, with no index indirection.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -40,14 +45,35 @@ class CellList {
   // cell in a fixed order: candidates, not yet filtered by distance.
   template <class F>
   void for_each_candidate(double x, double z, F&& f) const {
-    const int cx = cell_x(x), cz = cell_z(z);
+    for_each_row(cell_of(x, z), [&](int first, int last) {
+      for (int k = first; k < last; ++k) f(sorted_[k]);
+    });
+  }
+
+  // The rows of the (2 reach + 1)^2 cells around `cell`: the candidates are the sorted
+  // positions [first[k], last[k]) for k < count (cells of one row are contiguous in the
+  // sorted order). A plain struct, not a callback, so that hot loops over it stay in one
+  // function the compiler can vectorise.
+  static constexpr int max_reach = 3;
+  struct Rows {
+    int count = 0;
+    int first[2 * max_reach + 1], last[2 * max_reach + 1];
+  };
+  Rows rows_of(int cell) const {
+    const int cx = cell % nx_, cz = cell / nx_;
     const int x0 = std::max(cx - reach_, 0), x1 = std::min(cx + reach_, nx_ - 1);
     const int z0 = std::max(cz - reach_, 0), z1 = std::min(cz + reach_, nz_ - 1);
-    for (int jz = z0; jz <= z1; ++jz) {
-      // cells of one row are contiguous in the sorted order: one range per row
-      const int first = start_[jz * nx_ + x0], last = start_[jz * nx_ + x1 + 1];
-      for (int k = first; k < last; ++k) f(sorted_[k]);
+    Rows r;
+    for (int jz = z0; jz <= z1; ++jz, ++r.count) {
+      r.first[r.count] = start_[jz * nx_ + x0];
+      r.last[r.count] = start_[jz * nx_ + x1 + 1];
     }
+    return r;
+  }
+  template <class F>
+  void for_each_row(int cell, F&& f) const {
+    const Rows r = rows_of(cell);
+    for (int k = 0; k < r.count; ++k) f(r.first[k], r.last[k]);
   }
 
   // Calls f(j, rx, rz, r2) for every indexed point j != self within `radius` of (x, z),
@@ -65,6 +91,14 @@ class CellList {
 
   // The cell-sorted order of the indexed points (used to re-sort particle arrays).
   const std::vector<int>& sorted() const { return sorted_; }
+  // The cell of sorted position k (the cell its point was in when the list was built).
+  int cell_at(int k) const { return sorted_cell_[k]; }
+  // The caller has re-ordered its arrays so that point sorted()[k] is now point k.
+  void renumber();
+  // Sorted position k is point k for every indexed point (after renumber(), or a build on
+  // points already in cell order).
+  bool in_order() const { return in_order_; }
+  std::size_t indexed() const { return sorted_.size(); }
   int nx() const { return nx_; }
   int nz() const { return nz_; }
   double cell_size() const { return cell_size_; }
@@ -79,6 +113,8 @@ class CellList {
   int reach_ = 1;
   std::vector<int> start_;   // nx*nz + 1 offsets into sorted_
   std::vector<int> sorted_;  // point indices, by cell
+  std::vector<int> sorted_cell_;  // the cell of each sorted position
+  bool in_order_ = false;
   std::vector<int> cell_index_;  // scratch: cell of each point
   std::vector<int> scratch_fill_;
 };

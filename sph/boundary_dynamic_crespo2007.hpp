@@ -5,7 +5,6 @@
 // and viscosity terms as fluid neighbours. Their density is kept >= rho0 so that walls
 // never pull fluid in (as DualSPHysics does); the integrator applies that floor.
 #include "sph/continuity.hpp"
-#include "sph/pressure_gradient.hpp"
 
 namespace surfsph::sph {
 
@@ -14,14 +13,11 @@ struct BoundaryDynamicCrespo2007 {
   static constexpr bool wall_density_evolves = true;
   static constexpr bool walls_in_shepard = true;
   static constexpr bool walls_have_pressure = true;
+  // fluid particle a, wall particle b: the fluid's own continuity, pressure-gradient and
+  // viscosity terms (not density diffusion or XSPH), so the scheme's SIMD pair loop runs
+  // fluid and wall neighbours alike
+  static constexpr bool walls_as_fluid = true;
 
-  // fluid particle a, wall particle b
-  template <class Viscosity>
-  void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity& visc) const {
-    Continuity{}(P, s, q, acc);
-    PressureGradient{}(P, s, q, acc);
-    visc(P, s, q, acc);
-  }
   // wall particle a, fluid particle b
   void wall_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
     Continuity{}(P, s, q, acc);

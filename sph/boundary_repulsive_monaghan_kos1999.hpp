@@ -26,6 +26,7 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr bool wall_density_evolves = false;
   static constexpr bool walls_in_shepard = false;
   static constexpr bool walls_have_pressure = false;
+  static constexpr bool walls_as_fluid = false;  // fluid_side below, not the fluid's terms
   double h, spacing;   // Δb
   double inv_p_ref;    // 1 / (rho0 g d0)
   double inv_c0;

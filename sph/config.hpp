@@ -28,7 +28,6 @@ struct SolverConfig {
   double depth = 0.3;           // reference depth d0 (the c0 depth): scales repulsive walls
   double cfl = 0.2;
   double fixed_dt = 0.0;     // > 0: fixed step
-  int resort_period = 20;    // steps between re-sorting particles by cell
 };
 
 }  // namespace surfsph::sph

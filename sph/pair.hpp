@@ -13,6 +13,7 @@ struct ParticleView {
   const double *x, *z, *u, *w, *rho, *m, *nx, *nz;
   const double *p, *prho2, *cs;  // pressure, P/rho^2, sound speed: derived once per evaluation
   const double *vol, *inv_rho;   // m/rho and 1/rho: derived once per evaluation (no division per pair)
+  const double* fluid;           // 1 for a fluid particle, 0 otherwise: a factor, not a branch, in SIMD loops
   const Kind* kind;
   const double *tau_xx = nullptr, *tau_xz = nullptr, *tau_zz = nullptr;  // SPS stress / rho of the previous evaluation (SPS only)
 };

@@ -17,6 +17,21 @@ void index_particles(const Particles& P, grid::CellList& cells, std::vector<std:
   cells.build(P.x, P.z, skip);
 }
 
+bool sort_by_cell(Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip, std::vector<int>& order) {
+  index_particles(P, cells, skip);
+  if (cells.in_order()) return false;
+  order.assign(cells.sorted().begin(), cells.sorted().end());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (skip[i]) order.push_back(static_cast<int>(i));  // lost particles go to the end
+  P.permute(order);
+  cells.renumber();
+  return true;
+}
+
+void permute_array(std::vector<double>& a, const std::vector<int>& order, std::vector<double>& scratch) {
+  apply(a, order, scratch);
+}
+
 void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) apply(*a, order, scratch_);
   for (auto* a : {&tau_xx, &tau_xz, &tau_zz})

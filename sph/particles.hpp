@@ -59,6 +59,15 @@ struct Particles {
 // Builds `cells` on every particle that is not lost (`skip` is reused scratch).
 void index_particles(const Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip);
 
+// Builds `cells` and re-orders the particles to it (lost ones at the end), so that
+// cells.in_order() holds: what the scheme's force evaluation needs. Returns false when
+// they were in order already; else `order` holds the permutation applied (new i = old
+// order[i]), for arrays kept beside the particles.
+bool sort_by_cell(Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip, std::vector<int>& order);
+
+// Re-orders one array as Particles::permute does (`scratch` is reused).
+void permute_array(std::vector<double>& a, const std::vector<int>& order, std::vector<double>& scratch);
+
 // Time derivatives from one force evaluation, and what the time step needs from it.
 struct Rates {
   std::vector<double> ax, az, drho;

@@ -5,23 +5,22 @@
 
 namespace surfsph::sph {
 
+namespace {
+// The cell list's skin beyond the support, in units of h: a step's predictor moves a particle
+// 0.5 dt |u| <= 0.5 CFL h |u| / c, about 0.015 h at CFL 0.3 and |u| = 0.1 c, so one list (and
+// one sort) serves both stages of a step; a faster particle makes the step sort again.
+// Cells of half (support + skin), searched 5 x 5: 10 % more candidates than without a skin.
+constexpr double skin_over_h = 0.1;
+}  // namespace
+
 Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box)
     : cfg_(cfg), P_(std::move(particles)), box_(box), scheme_(make_scheme(cfg)),
-      cells_(box, 0.5 * scheme_->support(), 2), integrator_(cfg), eos_(cfg.rho0, cfg.c0, cfg.gamma) {
-  resort();
-}
-
-void Simulation::resort() {
-  index_particles(P_, cells_, skip_);
-  order_.assign(cells_.sorted().begin(), cells_.sorted().end());
-  for (std::size_t i = 0; i < P_.size(); ++i)
-    if (skip_[i]) order_.push_back(static_cast<int>(i));  // lost particles go to the end
-  P_.permute(order_);
-  cells_current_ = false;
+      cells_(box, 0.5 * (scheme_->support() + skin_over_h * cfg.h), 2), integrator_(cfg),
+      eos_(cfg.rho0, cfg.c0, cfg.gamma) {
+  sort_by_cell(P_, cells_, skip_, order_);
 }
 
 const StepReport& Simulation::step() {
-  if (steps_ > 0 && steps_ % cfg_.resort_period == 0) resort();
   report_ = StepReport{};
   last_dt_ = integrator_.step(P_, cells_, *scheme_, time_, paddle_ ? &*paddle_ : nullptr);
   time_ += last_dt_;

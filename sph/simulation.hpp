@@ -64,6 +64,8 @@ class Simulation {
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }
   std::int64_t force_evaluations() const { return 2 * steps_; }
+  // Steps that re-sorted the particles between their two stages (a particle outran the skin).
+  std::int64_t mid_step_sorts() const { return integrator_.mid_step_sorts(); }
 
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
@@ -79,7 +81,6 @@ class Simulation {
   Diagnostics diagnostics(double z_ref = 0.0) const;
 
  private:
-  void resort();
   void check_particles();
 
   SolverConfig cfg_;

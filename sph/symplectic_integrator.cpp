@@ -13,7 +13,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;
   };
 
-  index_particles(P, cells, skip_);
+  sort_by_cell(P, cells, skip_, order_);
   scheme.evaluate(P, cells, rates_);
   adopt_stress(P, rates_);
   double dt = cfg_.fixed_dt;
@@ -40,7 +40,21 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     }
   }
 
-  index_particles(P, cells, skip_);
+  // the step's cell list still finds every neighbour while no particle has moved more than
+  // half the skin since it was built (the start of the step: s0_)
+  const double allowed = 0.5 * (cells.reach_radius() - scheme.support());
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+  for (int a = 0; a < n; ++a) {
+    if (P.kind[a] == Kind::lost) continue;
+    const double dx = P.x[a] - x0_[a], dz = P.z[a] - z0_[a];
+    moved2 = std::max(moved2, dx * dx + dz * dz);
+  }
+  if (!(moved2 <= allowed * allowed)) {
+    if (sort_by_cell(P, cells, skip_, order_))
+      for (auto* v : {&s0_.x, &s0_.z, &s0_.u, &s0_.w, &s0_.rho}) permute_array(*v, order_, scratch_);
+    ++mid_step_sorts_;
+  }
   scheme.evaluate(P, cells, rates_);
   adopt_stress(P, rates_);
 #pragma omp parallel for schedule(static)

@@ -2,7 +2,9 @@
 // The WCSPH force evaluation for one compile-time combination of terms.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,7 @@ class WcsphScheme final : public Scheme {
  public:
   WcsphScheme(const SolverConfig& cfg, Kernel k, Viscosity v, Diffusion d, Xsph x, Wall wall, std::string desc)
       : kernel_(k), visc_(v), diff_(d), xsph_(x), wall_(wall), eos_(cfg.rho0, cfg.c0, cfg.gamma),
-        h_(cfg.h), eta2_(0.01 * cfg.h * cfg.h), g_(cfg.g), desc_(std::move(desc)) {}
+        h_(cfg.h), eta2_(0.01 * cfg.h * cfg.h), r2_max_(k.support() * k.support()), g_(cfg.g), desc_(std::move(desc)) {}
 
   double support() const override { return kernel_.support(); }
   const char* description() const override { return desc_.c_str(); }
@@ -29,67 +31,35 @@ class WcsphScheme final : public Scheme {
     return nullptr;
   }
 
+  // The particles must be in `cells`' order (cells.in_order()), and none may have moved
+  // more than half of reach_radius() - support() since the list was built: each
+  // particle's candidates are then its build-time cell's rows, contiguous index ranges.
   void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) override {
     const int n = static_cast<int>(P.size());
+    if (!cells.in_order() || cells.reach_radius() < kernel_.support())
+      throw std::logic_error("WcsphScheme::evaluate: the particles are not in the cell list's order, or its cells are too small");
     derive(P);
     R.resize(n);
     ParticleView V = view(P);
-    std::vector<double> boot_xx, boot_xz, boot_zz;  // SPS stress of a first evaluation (else empty)
     if constexpr (has_stress) {
+      R.tau_xx.resize(n); R.tau_xz.resize(n); R.tau_zz.resize(n); nu_t_.resize(n);
       // the stress of the previous evaluation (lagged by one, as in DualSPHysics); a first
-      // evaluation, a restart without it or a rollback computes it from this state
+      // evaluation, a restart without it or a rollback gets it from a pass over this state
+      // (the gradient does not depend on the stress): the same loop, so the same bits
       if (P.tau_xx.size() != P.size()) {
-        sps_stress(P, cells, boot_xx, boot_xz, boot_zz);
-        V.tau_xx = boot_xx.data(); V.tau_xz = boot_xz.data(); V.tau_zz = boot_zz.data();
+        boot_xx_.assign(n, 0.0); boot_xz_.assign(n, 0.0); boot_zz_.assign(n, 0.0);
+        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();
+        pair_pass(P, cells, V, R);
+        boot_xx_.swap(R.tau_xx); boot_xz_.swap(R.tau_xz); boot_zz_.swap(R.tau_zz);
+        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();  // swapped buffers
       } else {
         V.tau_xx = P.tau_xx.data(); V.tau_xz = P.tau_xz.data(); V.tau_zz = P.tau_zz.data();
       }
-      R.tau_xx.resize(n); R.tau_xz.resize(n); R.tau_zz.resize(n); nu_t_.resize(n);
     }
-    const double radius = kernel_.support();
-    double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
-    // dynamic: wall particles cost far less than fluid ones, and they are unevenly spread
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : acc2_max) reduction(min : dt_cv)
-    for (int a = 0; a < n; ++a) {
-      const Kind ka = P.kind[a];
-      if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
-      if (ka == Kind::lost) continue;
-      if (ka == Kind::wall && !Wall::wall_density_evolves) continue;
-      const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
-      Acc acc;
-      VelocityGradient grad;
-      cells.for_each_neighbour(s.x, s.z, radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
-        const Kind kb = V.kind[b];
-        if (ka == Kind::wall && kb != Kind::fluid) return;
-        const double r = std::sqrt(r2);
-        const Pair q{b, rx, rz, r2, r, kernel_.grad_factor(r), s.u - V.u[b], s.w - V.w[b], 1.0 / (r2 + eta2_)};
-        if (ka == Kind::wall) { wall_.wall_side(V, s, q, acc); return; }
-        if constexpr (has_stress) grad.add(V.vol[b] * q.F, q);  // for the next evaluation's SPS stress
-        acc.mu_max = std::max(acc.mu_max, std::abs(h_ * q.u_dot_r() * q.inv_r2e));
-        if (kb == Kind::fluid) {
-          Continuity{}(V, s, q, acc);
-          PressureGradient{}(V, s, q, acc);
-          visc_(V, s, q, acc);
-          if constexpr (Diffusion::active) diff_(V, s, q, acc);
-          if constexpr (Xsph::active) xsph_(V, s, q, acc);
-        } else {
-          wall_.fluid_side(V, s, q, acc, visc_);
-        }
-      });
-      R.drho[a] = acc.drho;
-      if (ka == Kind::fluid) {
-        R.ax[a] = acc.ax;
-        R.az[a] = acc.az - g_;
-        R.xu[a] = acc.xu;
-        R.xw[a] = acc.xw;
-        acc2_max = std::max(acc2_max, R.ax[a] * R.ax[a] + R.az[a] * R.az[a]);
-        dt_cv = std::min(dt_cv, h_ / (s.cs + acc.mu_max));
-        if constexpr (has_stress)
-          visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, R.tau_xx[a], R.tau_xz[a], R.tau_zz[a], nu_t_[a]);
-      }
+    pair_pass(P, cells, V, R);
+    if (!boot_xx_.empty()) {  // a first evaluation's stress is used once: free it
+      std::vector<double>().swap(boot_xx_); std::vector<double>().swap(boot_xz_); std::vector<double>().swap(boot_zz_);
     }
-    R.acc_max = std::sqrt(acc2_max);
-    R.dt_cv_min = dt_cv;
   }
 
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
@@ -130,10 +100,197 @@ class WcsphScheme final : public Scheme {
   }
 
  private:
+  // Every particle's rates from one loop over its candidate rows (R sized by the caller).
+  // Fluid particles gather their neighbours into a list (fluid_rates) and sum their terms over
+  // it in SIMD (fluid_sums); dynamic wall particles sum their continuity in SIMD (wall_rates).
+  void pair_pass(const Particles& P, const grid::CellList& cells, const ParticleView& V, Rates& R) {
+    const int n = static_cast<int>(P.size());
+    const int indexed = static_cast<int>(cells.indexed());
+    double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
+    // dynamic: wall particles cost far less than fluid ones, and they are unevenly spread
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : acc2_max) reduction(min : dt_cv)
+    for (int a = 0; a < n; ++a) {
+      const Kind ka = P.kind[a];
+      if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
+      if (ka == Kind::lost || a >= indexed) continue;
+      if (ka == Kind::wall && !Wall::wall_density_evolves) continue;
+      const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
+      Acc acc;
+      VelocityGradient grad;
+      if (ka == Kind::wall) wall_rates(V, s, cells, n, acc);
+      else fluid_rates(V, s, cells, acc, grad);
+      R.drho[a] = acc.drho;
+      if (ka == Kind::fluid) {
+        R.ax[a] = acc.ax;
+        R.az[a] = acc.az - g_;
+        R.xu[a] = acc.xu;
+        R.xw[a] = acc.xw;
+        acc2_max = std::max(acc2_max, R.ax[a] * R.ax[a] + R.az[a] * R.az[a]);
+        dt_cv = std::min(dt_cv, h_ / (s.cs + acc.mu_max));
+        if constexpr (has_stress)
+          visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, R.tau_xx[a], R.tau_xz[a], R.tau_zz[a], nu_t_[a]);
+      }
+    }
+    R.acc_max = std::sqrt(acc2_max);
+    R.dt_cv_min = dt_cv;
+  }
+
+  // The velocity gradient of a fluid particle over all its neighbours: sum_b V_b (u_b - u_a) grad_a W.
+  struct VelocityGradient {
+    double ux = 0, uz = 0, wx = 0, wz = 0;
+  };
+
+  // SIMD width of the pair loops (4 doubles: one AVX2 register). Neighbour lists are padded
+  // to whole blocks of it; wall particles' loops run over each row of candidates rounded up
+  // to whole blocks (the extra lanes are real particles, a row at the end of the arrays
+  // starts early, and count for nothing), so that no scalar remainder loop runs.
+  static constexpr int lanes = 4;
+  // 64-bit indices: lanes of the same width as the doubles, so the masks need no widening and
+  // the vector factor stays at 4
+  using Index = std::int64_t;
+  struct Span {
+    Index start, end;  // the loop's range: [first, last) rounded up to whole blocks, within [0, n)
+  };
+  static Span padded(Index first, Index last, Index n) {
+    const Index count = std::min((last - first + lanes - 1) / lanes * lanes, n);
+    const Index start = std::min(first, n - count);
+    return {start, start + count};
+  }
+
+  // The sums of one fluid particle over a list of neighbours.
+  struct FluidSums {
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0;
+  };
+
+  // Fluid particle a against the neighbours nb[0, m) (m a multiple of `lanes`; entries equal
+  // to a are padding and count for nothing), in one SIMD loop that gathers their fields.
+  // Fluid-only terms are weighted by the neighbour's 0/1 `fluid`, not branched on. The sums
+  // are in a fixed order (the vector reduction), so results do not depend on the thread count.
+  FluidSums fluid_sums(const ParticleView& view, const Self& self, const int* nb, int m) const {
+    // local copies: loads through `this`, `view` or `self` inside the loop stop its vectorisation
+    const Self s = self;
+    const ParticleView V = view;
+    const double eta2 = eta2_, h = h_;
+    const Kernel kernel = kernel_;
+    const Viscosity visc = visc_;
+    const Diffusion diff = diff_;
+    const Xsph xsph = xsph_;
+    const int a = s.a;
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0;
+#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz) reduction(max : mu)
+    for (int j = 0; j < m; ++j) {
+      const int b = nb[j];
+      const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
+      const double live = b != a ? 1.0 : 0.0;  // a factor: a conditional load would stop the gathers
+      const double r = std::sqrt(r2), F = kernel.grad_factor(r);
+      const Pair q{b, rx, rz, r2, r, live * F, s.u - V.u[b], s.w - V.w[b], 1.0 / (r2 + eta2)};
+      Acc all, fluid_only;  // terms of every neighbour (dynamic walls included); of fluid ones only
+      Continuity{}(V, s, q, all);
+      PressureGradient{}(V, s, q, all);
+      visc(V, s, q, all);
+      if constexpr (Diffusion::active) diff(V, s, q, fluid_only);
+      if constexpr (Xsph::active) xsph(V, s, q, fluid_only);
+      const double fl = live * V.fluid[b];
+      if constexpr (Wall::walls_as_fluid) {
+        ax += all.ax + fl * fluid_only.ax; az += all.az + fl * fluid_only.az; drho += all.drho + fl * fluid_only.drho;
+      } else {
+        ax += fl * (all.ax + fluid_only.ax); az += fl * (all.az + fluid_only.az); drho += fl * (all.drho + fluid_only.drho);
+      }
+      xu += fl * fluid_only.xu; xw += fl * fluid_only.xw;
+      mu = std::max(mu, live * std::abs(h * q.u_dot_r() * q.inv_r2e));
+      if constexpr (has_stress) {  // grad u over every neighbour, for the next evaluation's SPS stress
+        const double VF = V.vol[b] * q.F;
+        gux -= q.ux * VF * rx; guz -= q.ux * VF * rz; gwx -= q.uz * VF * rx; gwz -= q.uz * VF * rz;
+      }
+    }
+    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz};
+  }
+
+  // Fluid particle a: its neighbours within the support, gathered from its rows into a short
+  // list (a cheap scalar pass), then their terms in SIMD over the list (fluid_sums).
+  void fluid_rates(const ParticleView& V, const Self& s, const grid::CellList& cells, Acc& acc,
+                   VelocityGradient& grad) const {
+    constexpr int capacity = 128;  // a multiple of lanes; longer lists go in several batches
+    int nb[capacity];
+    int m = 0;
+    auto flush = [&] {
+      while (m % lanes) nb[m++] = s.a;  // padding
+      const FluidSums f = fluid_sums(V, s, nb, m);
+      acc.ax += f.ax; acc.az += f.az; acc.drho += f.drho; acc.xu += f.xu; acc.xw += f.xw;
+      acc.mu_max = std::max(acc.mu_max, f.mu);
+      grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
+      m = 0;
+    };
+    const double r2_max = r2_max_, x = s.x, z = s.z;
+    const int self_index = s.a;
+    const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(s.a));
+    for (int k = 0; k < rows.count; ++k) {
+      if constexpr (Wall::walls_as_fluid) {
+        // which candidates are within the support, in SIMD; then a branch-free compaction
+        // (whether one is in is unpredictable: a branch would mispredict half the time)
+        constexpr int chunk = 32;
+        int keep[chunk];
+        for (int lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
+          const int hi = std::min(lo + chunk, rows.last[k]);
+#pragma omp simd
+          for (int b = lo; b < hi; ++b) {
+            const double rx = x - V.x[b], rz = z - V.z[b];
+            keep[b - lo] = (rx * rx + rz * rz < r2_max) & (b != self_index);
+          }
+          for (int b = lo; b < hi; ++b) {
+            nb[m] = b;
+            m += keep[b - lo];
+            if (m == capacity) flush();
+          }
+        }
+      } else {
+        for (int b = rows.first[k]; b < rows.last[k]; ++b) {
+          const double rx = x - V.x[b], rz = z - V.z[b];
+          if (rx * rx + rz * rz >= r2_max || b == s.a) continue;
+          if (V.kind[b] == Kind::wall) {  // repulsive walls: their own force, scalar (few pairs);
+            const double r2 = rx * rx + rz * rz, r = std::sqrt(r2);  // the list adds only grad u and mu
+            const Pair q{b, rx, rz, r2, r, kernel_.grad_factor(r), s.u - V.u[b], s.w - V.w[b], 1.0 / (r2 + eta2_)};
+            wall_.fluid_side(V, s, q, acc, visc_);
+          }
+          nb[m++] = b;
+          if (m == capacity) flush();
+        }
+      }
+    }
+    flush();
+  }
+
+  // Wall particle a (dynamic walls): its continuity with fluid neighbours, in SIMD over each row
+  // of candidates (padded as `lanes` says); a lane outside the support, the row or a itself gets F = 0.
+  void wall_rates(const ParticleView& view, const Self& self, const grid::CellList& cells, int n, Acc& acc) const {
+    const Self s = self;
+    const ParticleView V = view;
+    const double r2_max = r2_max_;
+    const Kernel kernel = kernel_;
+    const Wall wall = wall_;
+    const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(s.a));
+    for (int k = 0; k < rows.count; ++k) {
+      const Index first = rows.first[k], last = rows.last[k], a = s.a;
+      const Span span = padded(first, last, n);
+      double drho = 0;
+#pragma omp simd reduction(+ : drho)
+      for (Index b = span.start; b < span.end; ++b) {
+        const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
+        const bool in = (r2 < r2_max) & (b >= first) & (b < last) & (b != a);
+        const double r = std::sqrt(r2), F = kernel.grad_factor(r);
+        const Pair q{static_cast<int>(b), rx, rz, r2, r, in ? F : 0.0, s.u - V.u[b], s.w - V.w[b], 0.0};
+        Acc d;
+        wall.wall_side(V, s, q, d);
+        drho += V.fluid[b] * d.drho;
+      }
+      acc.drho += drho;
+    }
+  }
+
   // Pressure, P/rho^2 and sound speed once per particle, not once per pair.
   void derive(const Particles& P) {
     const int n = static_cast<int>(P.size());
-    p_.resize(n); prho2_.resize(n); cs_.resize(n); vol_.resize(n); inv_rho_.resize(n);
+    p_.resize(n); prho2_.resize(n); cs_.resize(n); vol_.resize(n); inv_rho_.resize(n); fluid_.resize(n);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
       const double rho = P.rho[a];
@@ -143,42 +300,17 @@ class WcsphScheme final : public Scheme {
       cs_[a] = eos_.sound_speed(rho);
       inv_rho_[a] = 1.0 / rho;
       vol_[a] = P.m[a] / rho;
+      fluid_[a] = P.kind[a] == Kind::fluid ? 1.0 : 0.0;
     }
 
   }
   ParticleView view(const Particles& P) const {
     return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data(), P.m.data(), P.nx.data(), P.nz.data(),
-            p_.data(), prho2_.data(), cs_.data(), vol_.data(), inv_rho_.data(), P.kind.data()};
+            p_.data(), prho2_.data(), cs_.data(), vol_.data(), inv_rho_.data(), fluid_.data(), P.kind.data()};
   }
 
   static constexpr bool has_stress = requires { Viscosity::needs_stress; };
 
-  // The velocity gradient of a fluid particle over all its neighbours (u_b - u_a = -u_ab).
-  struct VelocityGradient {
-    double ux = 0, uz = 0, wx = 0, wz = 0;
-    void add(double VF, const Pair& q) {
-      ux -= q.ux * VF * q.rx; uz -= q.ux * VF * q.rz;
-      wx -= q.uz * VF * q.rx; wz -= q.uz * VF * q.rz;
-    }
-  };
-
-  // SPS from the current state in a pass of its own: tau/rho of every fluid particle.
-  void sps_stress(const Particles& P, const grid::CellList& cells, std::vector<double>& txx, std::vector<double>& txz,
-                  std::vector<double>& tzz) {
-    const int n = static_cast<int>(P.size());
-    txx.assign(n, 0.0); txz.assign(n, 0.0); tzz.assign(n, 0.0); nu_t_.assign(n, 0.0);
-    const double radius = kernel_.support();
-#pragma omp parallel for schedule(dynamic, 256)
-    for (int a = 0; a < n; ++a) {
-      if (P.kind[a] != Kind::fluid) continue;
-      VelocityGradient grad;
-      cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
-        const Pair q{b, rx, rz, r2, 0.0, 0.0, P.u[a] - P.u[b], P.w[a] - P.w[b], 0.0};
-        grad.add(vol_[b] * kernel_.grad_factor(std::sqrt(r2)), q);
-      });
-      visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, txx[a], txz[a], tzz[a], nu_t_[a]);
-    }
-  }
 
   Kernel kernel_;
   Viscosity visc_;
@@ -186,11 +318,13 @@ class WcsphScheme final : public Scheme {
   Xsph xsph_;
   Wall wall_;
   TaitEos eos_;
-  double h_, eta2_, g_;
+  double h_, eta2_, r2_max_, g_;
   std::string desc_;
   std::vector<double> p_, prho2_, cs_, filtered_;
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
+  std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
+  std::vector<double> boot_xx_, boot_xz_, boot_zz_;  // SPS: a first evaluation's stress
 };
 
 }  // namespace surfsph::sph

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -51,4 +52,49 @@ TEST(CellList, SkippedPointsAreNotIndexedAndOrderIsStable) {
   CellList cells(Box{0, 0, 1, 1}, 0.1);
   cells.build(x, z, skip);
   EXPECT_EQ(cells.sorted(), (std::vector<int>{0, 3, 2}));
+}
+
+// The solver's use of the list: the points re-ordered to it and renumbered, each point's
+// candidates are the index ranges of its build-time cell's rows, and they still hold every
+// neighbour after the points move by up to half the skin (cells of (radius + skin) / 2,
+// reach 2). Moved by twice the skin, some neighbours fall outside (the check has teeth).
+TEST(CellList, RenumberedRowsHoldEveryNeighbourWithinTheSkin) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.0, 1.0), uz(0.0, 0.5), angle(0.0, 2.0 * 3.141592653589793);
+  const int n = 4000;
+  const double radius = 0.026, skin = 0.1 * radius / 2;
+  std::vector<double> x(n), z(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); z[i] = uz(rng); }
+  CellList cells(Box{0, 0, 1, 0.5}, 0.5 * (radius + skin), 2);
+  cells.build(x, z);
+  EXPECT_FALSE(cells.in_order());
+  std::vector<double> xs(n), zs(n);
+  for (int k = 0; k < n; ++k) { xs[k] = x[cells.sorted()[k]]; zs[k] = z[cells.sorted()[k]]; }
+  cells.renumber();
+  ASSERT_TRUE(cells.in_order());
+  auto missed_after_moving = [&](double by) {
+    std::vector<double> xm = xs, zm = zs;
+    for (int k = 0; k < n; ++k) {
+      const double t = angle(rng);
+      xm[k] += by * std::cos(t); zm[k] += by * std::sin(t);
+    }
+    long missed = 0, pairs = 0;
+    for (int a = 0; a < n; ++a) {
+      std::vector<char> candidate(n, 0);
+      const CellList::Rows rows = cells.rows_of(cells.cell_at(a));
+      for (int k = 0; k < rows.count; ++k)
+        for (int b = rows.first[k]; b < rows.last[k]; ++b) candidate[b] = 1;
+      for (int b = 0; b < n; ++b) {
+        const double dx = xm[a] - xm[b], dz = zm[a] - zm[b];
+        if (b == a || dx * dx + dz * dz >= radius * radius) continue;
+        ++pairs;
+        missed += !candidate[b];
+      }
+    }
+    EXPECT_GT(pairs, n);
+    return missed;
+  };
+  EXPECT_EQ(missed_after_moving(0.0), 0);
+  EXPECT_EQ(missed_after_moving(0.5 * skin), 0);
+  EXPECT_GT(missed_after_moving(2.0 * skin), 0);
 }

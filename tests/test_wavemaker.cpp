@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "cases/case_config.hpp"
 #include "cases/geometry.hpp"
@@ -93,7 +94,9 @@ struct ShearLattice {
         P.u.back() = gamma * z;
       }
     cells = grid::CellList({-0.1, -0.1, 0.4, 0.4}, 2 * cfg.h);
-    cells.build(P.x, P.z);
+    std::vector<std::uint8_t> skip;
+    std::vector<int> order;
+    sph::sort_by_cell(P, cells, skip, order);  // the scheme's pair loop needs cell order
   }
 };
 }  // namespace
@@ -222,4 +225,74 @@ TEST(Sps, StressLagsOneEvaluation) {
     scale = std::max(scale, std::abs(R4.ax[a]));
   }
   EXPECT_GT(differ, 1e-6 * scale) << "the lagged stress was not used";
+}
+
+// The pair loop (SIMD over each particle's neighbour list) on the flume's scheme with XSPH:
+// evaluated on the cell list of the start of a step after every particle moved by up to
+// half the skin, it gives the rates of a list built afresh on the moved particles (a
+// different order, so to round-off only). Fewer particles than one SIMD block work too.
+TEST(PairLoop, StepStartListAfterMovingWithinTheSkinGivesFreshListRates) {
+  std::string text = small_flume;
+  text.replace(text.find("viscosity = \"laminar+sps\""), 25,
+               "viscosity = \"laminar+sps\"\ndensity = \"fourtakas2019\"\nxsph_epsilon = 0.5");
+  const cases::CaseConfig c = cases::load_case(surfsph::testing::write_case("pair_loop_flume", text));
+  cases::Scene scene = cases::build_scene(c);
+  auto scheme = sph::make_scheme(c.solver);
+  const double skin = 0.1 * c.solver.h;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  sph::Particles P = scene.particles;
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) { P.u[a] = 0.2 * unit(rng); P.w[a] = 0.2 * unit(rng); }
+  grid::CellList step_start(scene.box, 0.5 * (scheme->support() + skin), 2), fresh = step_start;
+  std::vector<std::uint8_t> skip;
+  std::vector<int> order;
+  sph::sort_by_cell(P, step_start, skip, order);
+  for (std::size_t a = 0; a < P.size(); ++a) {  // |displacement| <= skin / 2
+    P.x[a] += 0.35 * skin * unit(rng);
+    P.z[a] += 0.35 * skin * unit(rng);
+  }
+  sph::Particles Q = P;
+  sph::sort_by_cell(Q, fresh, skip, order);
+  ASSERT_NE(P.id, Q.id);  // the moved particles changed cells: a different order
+  sph::Rates R1, R2;
+  scheme->evaluate(P, step_start, R1);
+  scheme->evaluate(Q, fresh, R2);
+  std::vector<std::size_t> where(P.size());
+  for (std::size_t i = 0; i < Q.size(); ++i) where[Q.id[i]] = i;
+  double scale_a = 0, scale_d = 0, scale_x = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    scale_a = std::max(scale_a, std::hypot(R1.ax[a], R1.az[a]));
+    scale_d = std::max(scale_d, std::abs(R1.drho[a]));
+    scale_x = std::max(scale_x, std::hypot(R1.xu[a], R1.xw[a]));
+  }
+  ASSERT_GT(scale_x, 0.0);
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    const std::size_t b = where[P.id[a]];
+    ASSERT_NEAR(R1.ax[a], R2.ax[b], 1e-11 * scale_a) << a;
+    ASSERT_NEAR(R1.az[a], R2.az[b], 1e-11 * scale_a) << a;
+    ASSERT_NEAR(R1.drho[a], R2.drho[b], 1e-11 * scale_d) << a;
+    ASSERT_NEAR(R1.xu[a], R2.xu[b], 1e-11 * scale_x) << a;
+    ASSERT_NEAR(R1.tau_xz[a], R2.tau_xz[b], 1e-9 * (std::abs(R1.tau_xz[a]) + 1e-12)) << a;
+  }
+
+  // three fluid particles (fewer than one SIMD block), two of them approaching each other
+  // along x: continuity and pressure act pairwise, equal and opposite
+  sph::Particles T;
+  const double dx = c.solver.dx;
+  T.add(sph::Kind::fluid, 0.5, 0.1, 1000 * dx * dx, 1001);
+  T.add(sph::Kind::fluid, 0.5 + 0.8 * dx, 0.1, 1000 * dx * dx, 1001);
+  T.add(sph::Kind::fluid, 1.5, 0.1, 1000 * dx * dx, 1000);  // far from both
+  T.u = {0.1, -0.1, 0.0};
+  grid::CellList small(scene.box, 0.5 * (scheme->support() + skin), 2);
+  sph::sort_by_cell(T, small, skip, order);
+  sph::Rates RT;
+  scheme->evaluate(T, small, RT);
+  std::size_t left = 0, right = 0, far = 0;
+  for (std::size_t a = 0; a < 3; ++a) (T.id[a] == 0 ? left : T.id[a] == 1 ? right : far) = a;
+  EXPECT_GT(RT.drho[left], 0.0);  // approaching: compressing
+  EXPECT_DOUBLE_EQ(RT.drho[left], RT.drho[right]);
+  EXPECT_NEAR(RT.ax[left], -RT.ax[right], 1e-12 * std::abs(RT.ax[left]));
+  EXPECT_EQ(RT.drho[far], 0.0);
+  EXPECT_EQ(RT.ax[far], 0.0);
 }
