@@ -35,11 +35,6 @@ struct Acc {
   double mu_max = 0;  // max_b |h u_ab.r_ab / (r^2 + eta^2)|, for the time step
 };
 
-struct Constants {
-  double h, eta2;  // eta2 = 0.01 h^2 keeps 1/r^2 terms finite
-  double rho0, c0, B, gamma, g;
-};
-
 // A policy that adds nothing; `active` lets the scheme skip work at compile time.
 struct NoTerm {
   static constexpr bool active = false;
