@@ -41,25 +41,23 @@ class WcsphScheme final : public Scheme {
     derive(P);
     R.resize(n);
     ParticleView V = view(P);
+    std::vector<double> boot_xx, boot_xz, boot_zz;  // SPS: a first evaluation's stress (else empty)
     if constexpr (has_stress) {
       R.tau_xx.resize(n); R.tau_xz.resize(n); R.tau_zz.resize(n); nu_t_.resize(n);
       // the stress of the previous evaluation (lagged by one, as in DualSPHysics); a first
       // evaluation, a restart without it or a rollback gets it from a pass over this state
       // (the gradient does not depend on the stress): the same loop, so the same bits
       if (P.tau_xx.size() != P.size()) {
-        boot_xx_.assign(n, 0.0); boot_xz_.assign(n, 0.0); boot_zz_.assign(n, 0.0);
-        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();
+        boot_xx.assign(n, 0.0); boot_xz.assign(n, 0.0); boot_zz.assign(n, 0.0);
+        V.tau_xx = boot_xx.data(); V.tau_xz = boot_xz.data(); V.tau_zz = boot_zz.data();
         pair_pass(P, cells, V, R);
-        boot_xx_.swap(R.tau_xx); boot_xz_.swap(R.tau_xz); boot_zz_.swap(R.tau_zz);
-        V.tau_xx = boot_xx_.data(); V.tau_xz = boot_xz_.data(); V.tau_zz = boot_zz_.data();  // swapped buffers
+        boot_xx.swap(R.tau_xx); boot_xz.swap(R.tau_xz); boot_zz.swap(R.tau_zz);
+        V.tau_xx = boot_xx.data(); V.tau_xz = boot_xz.data(); V.tau_zz = boot_zz.data();  // swapped buffers
       } else {
         V.tau_xx = P.tau_xx.data(); V.tau_xz = P.tau_xz.data(); V.tau_zz = P.tau_zz.data();
       }
     }
     pair_pass(P, cells, V, R);
-    if (!boot_xx_.empty()) {  // a first evaluation's stress is used once: free it
-      std::vector<double>().swap(boot_xx_); std::vector<double>().swap(boot_xz_); std::vector<double>().swap(boot_zz_);
-    }
   }
 
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
@@ -324,7 +322,6 @@ class WcsphScheme final : public Scheme {
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
-  std::vector<double> boot_xx_, boot_xz_, boot_zz_;  // SPS: a first evaluation's stress
 };
 
 }  // namespace surfsph::sph
