@@ -4,6 +4,7 @@
 // sums over its own neighbours, so results do not depend on the thread count.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "sph/particles.hpp"
 
@@ -24,7 +25,7 @@ struct Self {  // particle a
 };
 
 struct Pair {  // r_ab = r_a - r_b, u_ab = u_a - u_b, grad_a W_ab = (rx, rz) * F
-  int b;
+  std::int64_t b;  // 64-bit: the same width as the doubles, so SIMD loops stay 4 lanes wide
   double rx, rz, r2, r, F, ux, uz;
   double inv_r2e;  // 1 / (r^2 + eta^2), eta^2 = 0.01 h^2: every 1/r^2 term shares this one division
   double u_dot_r() const { return ux * rx + uz * rz; }

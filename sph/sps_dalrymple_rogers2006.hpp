@@ -32,7 +32,7 @@ struct SpsDalrympleRogers2006 {
   }
 
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
-    const int a = s.a, b = q.b;
+    const auto a = s.a; const auto b = q.b;
     const double ia = s.inv_rho, ib = P.inv_rho[b];  // tau/rho^2 = (tau/rho) / rho
     const double txx = P.tau_xx[a] * ia + P.tau_xx[b] * ib, txz = P.tau_xz[a] * ia + P.tau_xz[b] * ib,
                  tzz = P.tau_zz[a] * ia + P.tau_zz[b] * ib;

@@ -143,8 +143,9 @@ class WcsphScheme final : public Scheme {
   // to whole blocks (the extra lanes are real particles, a row at the end of the arrays
   // starts early, and count for nothing), so that no scalar remainder loop runs.
   static constexpr int lanes = 4;
-  // 64-bit indices: lanes of the same width as the doubles, so the masks need no widening and
-  // the vector factor stays at 4
+  // 64-bit indices everywhere in a SIMD loop (lists, Pair::b): lanes as wide as the doubles.
+  // With any 32-bit index GCC runs the loop 8 wide (two registers per double): a list of 4 mod 8
+  // then went to its scalar remainder loop, 38 % of fluid_sums' time, and the wall masks widen.
   using Index = std::int64_t;
   struct Span {
     Index start, end;  // the loop's range: [first, last) rounded up to whole blocks, within [0, n)
@@ -164,7 +165,7 @@ class WcsphScheme final : public Scheme {
   // to a are padding and count for nothing), in one SIMD loop that gathers their fields.
   // Fluid-only terms are weighted by the neighbour's 0/1 `fluid`, not branched on. The sums
   // are in a fixed order (the vector reduction), so results do not depend on the thread count.
-  FluidSums fluid_sums(const ParticleView& view, const Self& self, const int* nb, int m) const {
+  FluidSums fluid_sums(const ParticleView& view, const Self& self, const Index* nb, int m) const {
     // local copies: loads through `this`, `view` or `self` inside the loop stop its vectorisation
     const Self s = self;
     const ParticleView V = view;
@@ -173,11 +174,11 @@ class WcsphScheme final : public Scheme {
     const Viscosity visc = visc_;
     const Diffusion diff = diff_;
     const Xsph xsph = xsph_;
-    const int a = s.a;
+    const Index a = s.a;
     double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0;
 #pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz) reduction(max : mu)
     for (int j = 0; j < m; ++j) {
-      const int b = nb[j];
+      const Index b = nb[j];
       const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
       const double live = b != a ? 1.0 : 0.0;  // a factor: a conditional load would stop the gathers
       const double r = std::sqrt(r2), F = kernel.grad_factor(r);
@@ -209,7 +210,7 @@ class WcsphScheme final : public Scheme {
   void fluid_rates(const ParticleView& V, const Self& s, const grid::CellList& cells, Acc& acc,
                    VelocityGradient& grad) const {
     constexpr int capacity = 128;  // a multiple of lanes; longer lists go in several batches
-    int nb[capacity];
+    Index nb[capacity];
     int m = 0;
     auto flush = [&] {
       while (m % lanes) nb[m++] = s.a;  // padding
@@ -276,7 +277,7 @@ class WcsphScheme final : public Scheme {
         const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
         const bool in = (r2 < r2_max) & (b >= first) & (b < last) & (b != a);
         const double r = std::sqrt(r2), F = kernel.grad_factor(r);
-        const Pair q{static_cast<int>(b), rx, rz, r2, r, in ? F : 0.0, s.u - V.u[b], s.w - V.w[b], 0.0};
+        const Pair q{b, rx, rz, r2, r, in ? F : 0.0, s.u - V.u[b], s.w - V.w[b], 0.0};
         Acc d;
         wall.wall_side(V, s, q, d);
         drho += V.fluid[b] * d.drho;
