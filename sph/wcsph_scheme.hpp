@@ -10,6 +10,7 @@
 
 #include "sph/artificial_viscosity_monaghan1992.hpp"
 #include "sph/continuity.hpp"
+#include "sph/neighbour_list.hpp"
 #include "sph/pressure_gradient.hpp"
 #include "sph/scheme.hpp"
 #include "sph/vorticity_bonet_lok1999.hpp"
@@ -146,7 +147,7 @@ class WcsphScheme final : public Scheme {
   // 64-bit indices everywhere in a SIMD loop (lists, Pair::b): lanes as wide as the doubles.
   // With any 32-bit index GCC runs the loop 8 wide (two registers per double): a list of 4 mod 8
   // then went to its scalar remainder loop, 38 % of fluid_sums' time, and the wall masks widen.
-  using Index = std::int64_t;
+  using Index = ListIndex;
   struct Span {
     Index start, end;  // the loop's range: [first, last) rounded up to whole blocks, within [0, n)
   };
@@ -206,7 +207,7 @@ class WcsphScheme final : public Scheme {
   }
 
   // Fluid particle a: its neighbours within the support, gathered from its rows into a short
-  // list (a cheap scalar pass), then their terms in SIMD over the list (fluid_sums).
+  // list (append_in_support), then their terms in SIMD over the list (fluid_sums).
   void fluid_rates(const ParticleView& V, const Self& s, const grid::CellList& cells, Acc& acc,
                    VelocityGradient& grad) const {
     constexpr int capacity = 128;  // a multiple of lanes; longer lists go in several batches
@@ -221,26 +222,16 @@ class WcsphScheme final : public Scheme {
       m = 0;
     };
     const double r2_max = r2_max_, x = s.x, z = s.z;
-    const int self_index = s.a;
+    const Index self_index = s.a;
     const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(s.a));
     for (int k = 0; k < rows.count; ++k) {
       if constexpr (Wall::walls_as_fluid) {
-        // which candidates are within the support, in SIMD; then a branch-free compaction
-        // (whether one is in is unpredictable: a branch would mispredict half the time)
+        // the candidates within the support, in SIMD (append_in_support), a chunk at a time
         constexpr int chunk = 32;
-        int keep[chunk];
-        for (int lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
-          const int hi = std::min(lo + chunk, rows.last[k]);
-#pragma omp simd
-          for (int b = lo; b < hi; ++b) {
-            const double rx = x - V.x[b], rz = z - V.z[b];
-            keep[b - lo] = (rx * rx + rz * rz < r2_max) & (b != self_index);
-          }
-          for (int b = lo; b < hi; ++b) {
-            nb[m] = b;
-            m += keep[b - lo];
-            if (m == capacity) flush();
-          }
+        for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
+          const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
+          if (m + chunk + lanes > capacity) flush();  // room for a whole chunk and its last store
+          m = append_in_support(V.x, V.z, x, z, r2_max, self_index, lo, hi, nb, m);
         }
       } else {
         for (int b = rows.first[k]; b < rows.last[k]; ++b) {

@@ -1,4 +1,5 @@
-// The linked-cell list finds exactly the brute-force neighbours, clamping included.
+// The linked-cell list finds exactly the brute-force neighbours, clamping included; so does
+// the solver's neighbour list built from its rows.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "grid/cell_list.hpp"
+#include "sph/neighbour_list.hpp"
 
 using surfsph::grid::Box;
 using surfsph::grid::CellList;
@@ -97,4 +99,47 @@ TEST(CellList, RenumberedRowsHoldEveryNeighbourWithinTheSkin) {
   EXPECT_EQ(missed_after_moving(0.0), 0);
   EXPECT_EQ(missed_after_moving(0.5 * skin), 0);
   EXPECT_GT(missed_after_moving(2.0 * skin), 0);
+}
+
+// The solver's neighbour list (sph/neighbour_list.hpp): every candidate range, of every length
+// around the SIMD width (0-41: whole blocks and 1-3 left over), with and without the particle
+// itself in it, gives exactly the brute-force neighbours in ascending order, and writes no
+// further than its documented 3 entries past them.
+TEST(NeighbourList, AppendInSupportEqualsBruteForceForEveryRangeLength) {
+  using surfsph::sph::ListIndex;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 0.1);
+  const int n = 400;
+  const double radius = 0.026, r2_max = radius * radius;
+  std::vector<double> x(n), z(n);
+  for (int i = 0; i < n; ++i) { x[i] = u(rng); z[i] = u(rng); }
+  x[5] = x[0] + radius; z[5] = z[0];  // on the edge of particle 0's support (to round-off)
+  constexpr ListIndex guard = -7;
+  long listed = 0;
+  for (int a = 0; a < n; a += 7) {
+    for (ListIndex first = 0; first < 60; first += 5) {
+      for (ListIndex len = 0; len <= 41 && first + len <= n; ++len) {
+        const ListIndex last = first + len;
+        std::vector<ListIndex> brute;
+        for (ListIndex b = first; b < last; ++b) {
+          const double rx = x[a] - x[b], rz = z[a] - z[b];
+          if (b != a && rx * rx + rz * rz < r2_max) brute.push_back(b);
+        }
+        for (int variant = 0; variant < 2; ++variant) {
+          std::vector<ListIndex> nb(2 + 64, guard);  // two entries already in the list
+          nb[0] = 1000; nb[1] = 1001;
+          const int m = variant == 0
+              ? surfsph::sph::append_in_support(x.data(), z.data(), x[a], z[a], r2_max, a, first, last, nb.data(), 2)
+              : surfsph::sph::append_in_support_portable(x.data(), z.data(), x[a], z[a], r2_max, a, first, last, nb.data(), 2);
+          ASSERT_EQ(m, 2 + static_cast<int>(brute.size())) << "a " << a << " [" << first << ", " << last << ")";
+          EXPECT_EQ(nb[0], 1000);
+          EXPECT_EQ(nb[1], 1001);
+          for (std::size_t k = 0; k < brute.size(); ++k) EXPECT_EQ(nb[2 + k], brute[k]);
+          for (std::size_t k = 2 + len + 3; k < nb.size(); ++k) EXPECT_EQ(nb[k], guard);
+          listed += m - 2;
+        }
+      }
+    }
+  }
+  EXPECT_GT(listed, 10000);  // the ranges do hold neighbours
 }
