@@ -52,13 +52,14 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   return e;
 }
 
-// Calibrated on this machine's 2 cores (2026-12-13): `surfsph-bench terms` for the factors,
-// the 10 mm flume's first 0.4 s (3.2 M/s) for SPS, which costs more there than in the dam break.
+// Calibrated on this machine's 2 cores (2026-12-13 evening, the AVX2 neighbour list): the 80 k
+// dam break (8.3-9.1 M/s) for the plain scheme, `surfsph-bench terms` for diffusion and XSPH,
+// the 10 mm flume's first 0.4 s (5.5-6.4 M/s) for SPS, which costs more there than in the dam break.
 double expected_rate(const sph::SolverConfig& s) {
-  double rate = 6.0e6;
-  if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.73;
-  if (s.xsph_eps > 0) rate *= 0.84;
-  if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.73;
+  double rate = 8.5e6;
+  if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.96;
+  if (s.xsph_eps > 0) rate *= 0.89;
+  if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.72;
   return rate;
 }
 

@@ -10,14 +10,23 @@ CellList::CellList(const Box& box, double cell_size, int reach)
   if (!(cell_size > 0)) throw std::invalid_argument("CellList: cell size must be positive");
   if (reach < 1 || reach > max_reach) throw std::invalid_argument("CellList: reach must be 1, 2 or 3");
   nx_ = std::max(1, static_cast<int>(std::ceil((box.x_max - box.x_min) * inv_cell_)));
-  nz_ = std::max(1, static_cast<int>(std::ceil((box.z_max - box.z_min) * inv_cell_)));
-  start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
+  nz_box_ = std::max(1, static_cast<int>(std::ceil((box.z_max - box.z_min) * inv_cell_)));
+  nz_ = 1;  // empty until build(): one row of empty cells
+  start_.assign(static_cast<std::size_t>(nx_) + 1, 0);
 }
 
 void CellList::build(std::span<const double> x, std::span<const double> z, std::span<const std::uint8_t> skip) {
   const int n = static_cast<int>(x.size());
   cell_index_.resize(n);
-  std::fill(start_.begin(), start_.end(), 0);
+  // cells only up to the highest indexed point's row: a box with room for splashes above the
+  // water would otherwise hold ~10 empty cells per particle. A query above that row clamps
+  // to it, and still sees every point within reach_radius() (they all lie at or below it).
+  nz_ = nz_box_;
+  int top = 0;
+  for (int i = 0; i < n; ++i)
+    if (skip.empty() || !skip[i]) top = std::max(top, cell_z(z[i]));
+  nz_ = top + 1;
+  start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
   int indexed = 0;
   for (int i = 0; i < n; ++i) {
     if (!skip.empty() && skip[i]) { cell_index_[i] = -1; continue; }
@@ -28,11 +37,13 @@ void CellList::build(std::span<const double> x, std::span<const double> z, std::
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   sorted_.resize(indexed);
-  // stable counting sort: a second offset array walks each cell's slots in index order
-  std::vector<int>& fill = scratch_fill_;
-  fill.assign(start_.begin(), start_.end() - 1);
+  // stable counting sort, its cursors in start_ itself (no second array per cell: the box's
+  // cells outnumber the particles): filling cell c walks start_[c] up to the next cell's
+  // start, so afterwards start_[c] holds what start_[c + 1] held, and a shift restores it
   for (int i = 0; i < n; ++i)
-    if (cell_index_[i] >= 0) sorted_[fill[cell_index_[i]]++] = i;
+    if (cell_index_[i] >= 0) sorted_[start_[cell_index_[i]]++] = i;
+  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
   sorted_cell_.resize(indexed);
   in_order_ = true;
   for (int k = 0; k < indexed; ++k) {

@@ -109,14 +109,14 @@ class CellList {
   static int clamp_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
   Box box_;
   double cell_size_ = 1, inv_cell_ = 1;
-  int nx_ = 1, nz_ = 1;
+  int nx_ = 1, nz_ = 1;  // nz_: the rows in use, up to the highest indexed point's (build())
+  int nz_box_ = 1;       // the box's rows
   int reach_ = 1;
-  std::vector<int> start_;   // nx*nz + 1 offsets into sorted_
+  std::vector<int> start_;   // nx*nz + 1 offsets into sorted_ (nz: the rows in use)
   std::vector<int> sorted_;  // point indices, by cell
   std::vector<int> sorted_cell_;  // the cell of each sorted position
   bool in_order_ = false;
   std::vector<int> cell_index_;  // scratch: cell of each point
-  std::vector<int> scratch_fill_;
 };
 
 }  // namespace surfsph::grid

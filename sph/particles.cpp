@@ -44,4 +44,9 @@ void Particles::permute(const std::vector<int>& order) {
   apply(id, order, si);
 }
 
+void Particles::shrink_to_fit() {
+  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x, &tau_xx, &tau_xz, &tau_zz}) a->shrink_to_fit();
+  kind.shrink_to_fit(); id.shrink_to_fit(); moving.shrink_to_fit();
+}
+
 }  // namespace surfsph::sph

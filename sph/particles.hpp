@@ -52,6 +52,9 @@ struct Particles {
   // Re-orders every array so that new index i holds old index order[i].
   void permute(const std::vector<int>& order);
 
+  // Frees the spare capacity add() leaves (push_back grows an array up to twice its size).
+  void shrink_to_fit();
+
  private:
   std::vector<double> scratch_;  // reused by permute()
 };

@@ -119,23 +119,23 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
 }
 
 // `surfsph check`'s cost estimate against measured runs on this machine (README, "Speed"):
-// the 10 mm flume (laminar + SPS, Fourtakas diffusion) runs at 3.13-3.28 M force
-// evaluations/s on 2 threads (its first 0.4 s after 0.2 s of settling, 2026-12-13); the 20 mm
-// flume's 6 periods at CFL 0.3 took 35 831 steps after 2 437 of settling (the estimate counts
-// resting steps, so it is a few per cent low); the plain dam-break scheme runs at 5.2-6.3 M/s
-// at 80 k particles.
+// the 10 mm flume (laminar + SPS, Fourtakas diffusion) runs at 5.5-6.4 M force
+// evaluations/s on 2 threads (its first 0.4 s after 0.2 s of settling, 2026-12-13 evening); the
+// 20 mm flume's 6 periods at CFL 0.3 took 35 831 steps after 2 437 of settling (the estimate
+// counts resting steps, so it is a few per cent low); the plain dam-break scheme runs at
+// 8.3-9.1 M/s at 80 k particles.
 TEST(Estimate, CostFollowsTheScheme) {
   cases::CaseConfig flume = surfsph::testing::load_project_case("sf05.toml");
   const app::CaseEstimate e = app::estimate(flume);
-  EXPECT_NEAR(e.rate, 3.2e6, 0.05 * 3.2e6);
+  EXPECT_NEAR(e.rate, 5.9e6, 0.05 * 5.9e6);
   EXPECT_NEAR(e.wall_s, e.force_evaluations / e.rate, 1e-6 * e.wall_s);
   const cases::CaseConfig coarse = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
                                                     {"sph.dx=0.02", "time.t_end=14.52"});
   const app::CaseEstimate ec = app::estimate(coarse);
   EXPECT_NEAR(double(ec.steps), 35831.0 + 2437.0, 0.10 * (35831.0 + 2437.0));
   const cases::CaseConfig dam = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
-  EXPECT_GT(app::expected_rate(dam.solver), 5.2e6);
-  EXPECT_LT(app::expected_rate(dam.solver), 6.3e6);
+  EXPECT_GT(app::expected_rate(dam.solver), 8.3e6);
+  EXPECT_LT(app::expected_rate(dam.solver), 9.1e6);
 }
 
 // A fluid block whose height is not a whole number of spacings: the lattice stops short of

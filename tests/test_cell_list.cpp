@@ -101,6 +101,41 @@ TEST(CellList, RenumberedRowsHoldEveryNeighbourWithinTheSkin) {
   EXPECT_GT(missed_after_moving(2.0 * skin), 0);
 }
 
+// A box with room for splashes far above the water: the list keeps cells only up to the
+// highest point's row (memory follows the water, not the box), and a query above those rows
+// still finds exactly the brute-force neighbours.
+TEST(CellList, RowsStopAtTheHighestPointAndQueriesAboveThemStillFindAll) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(0.0, 1.0), uz(0.0, 0.3);
+  const int n = 2000;
+  const double radius = 0.026;
+  std::vector<double> x(n), z(n);
+  for (int i = 0; i < n; ++i) { x[i] = ux(rng); z[i] = uz(rng); }
+  CellList cells(Box{0, 0, 1, 3.0}, radius / 2, 2);
+  cells.build(x, z);
+  const double z_top = *std::max_element(z.begin(), z.end());
+  EXPECT_EQ(cells.nz(), static_cast<int>(std::floor(z_top / (radius / 2))) + 1);
+  std::uniform_real_distribution<double> qz(0.25, 0.3 + 1.5 * radius);
+  long found_total = 0;
+  for (int q = 0; q < 500; ++q) {
+    const double xq = ux(rng), zq = qz(rng);
+    std::vector<int> found, brute;
+    cells.for_each_neighbour(xq, zq, radius, x, z, -1, [&](int b, double, double, double) { found.push_back(b); });
+    for (int b = 0; b < n; ++b) {
+      const double dx = xq - x[b], dz = zq - z[b];
+      if (dx * dx + dz * dz < radius * radius) brute.push_back(b);
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, brute) << "query at (" << xq << ", " << zq << ")";
+    found_total += static_cast<long>(found.size());
+  }
+  EXPECT_GT(found_total, 500);
+  // points moving up: the next build takes more rows
+  for (double& zi : z) zi += 0.5;
+  cells.build(x, z);
+  EXPECT_EQ(cells.nz(), static_cast<int>(std::floor((z_top + 0.5) / (radius / 2))) + 1);
+}
+
 // The solver's neighbour list (sph/neighbour_list.hpp): every candidate range, of every length
 // around the SIMD width (0-41: whole blocks and 1-3 left over), with and without the particle
 // itself in it, gives exactly the brute-force neighbours in ascending order, and writes no
