@@ -1,12 +1,17 @@
 #include "sph/particles.hpp"
 
+#include <cstddef>
+
 namespace surfsph::sph {
 
 namespace {
 template <class T>
 void apply(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scratch) {
   scratch.resize(a.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+  // in parallel: with the pair pass in SIMD, a serial re-sort left the second core idle ~1.5 % of a step
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
   a.swap(scratch);
 }
 }  // namespace
