@@ -149,7 +149,6 @@ Scene build_scene(const CaseConfig& c) {
       for (int i = 0; i < n_back; ++i) add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0});
   }
   scene.walls = P.size() - scene.fluid;
-  P.shrink_to_fit();  // the run keeps these arrays: ~30 B per particle of spare capacity otherwise
 
   const double margin = (layers + 2) * dx + g.paddle_reach;
   const double bed_min = g.bed_min();

@@ -17,6 +17,7 @@ Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid:
     : cfg_(cfg), P_(std::move(particles)), box_(box), scheme_(make_scheme(cfg)),
       cells_(box, 0.5 * (scheme_->support() + skin_over_h * cfg.h), 2), integrator_(cfg),
       eos_(cfg.rho0, cfg.c0, cfg.gamma) {
+  P_.shrink_to_fit();  // arrays built by push_back (a scene, a checkpoint) carry up to 2x spare capacity
   sort_by_cell(P_, cells_, skip_, order_);
 }
 
@@ -49,6 +50,7 @@ void Simulation::rollback() {
 
 void Simulation::restore(Particles particles, double time, std::int64_t steps, double last_dt) {
   P_ = std::move(particles);
+  P_.shrink_to_fit();
   time_ = time;
   steps_ = steps;
   last_dt_ = last_dt;
