@@ -21,20 +21,20 @@ void CellList::build(std::span<const double> x, std::span<const double> z, std::
   // cells only up to the highest indexed point's row: a box with room for splashes above the
   // water would otherwise hold ~10 empty cells per particle. A query above that row clamps
   // to it, and still sees every point within reach_radius() (they all lie at or below it).
+  // The per-point passes run in parallel (serial, they left the second thread waiting); the
+  // counting sort's integer passes stay serial, so the order is the same for any thread count.
   nz_ = nz_box_;
   int top = 0;
+#pragma omp parallel for schedule(static) reduction(max : top)
   for (int i = 0; i < n; ++i)
     if (skip.empty() || !skip[i]) top = std::max(top, cell_z(z[i]));
   nz_ = top + 1;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) cell_index_[i] = !skip.empty() && skip[i] ? -1 : cell_of(x[i], z[i]);
   start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
   int indexed = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!skip.empty() && skip[i]) { cell_index_[i] = -1; continue; }
-    const int c = cell_of(x[i], z[i]);
-    cell_index_[i] = c;
-    ++start_[c + 1];
-    ++indexed;
-  }
+  for (int i = 0; i < n; ++i)
+    if (cell_index_[i] >= 0) { ++start_[cell_index_[i] + 1]; ++indexed; }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   sorted_.resize(indexed);
   // stable counting sort, its cursors in start_ itself (no second array per cell: the box's
@@ -45,11 +45,13 @@ void CellList::build(std::span<const double> x, std::span<const double> z, std::
   for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
   sorted_cell_.resize(indexed);
-  in_order_ = true;
+  int out_of_order = 0;
+#pragma omp parallel for schedule(static) reduction(max : out_of_order)
   for (int k = 0; k < indexed; ++k) {
     sorted_cell_[k] = cell_index_[sorted_[k]];
-    in_order_ = in_order_ && sorted_[k] == k;
+    if (sorted_[k] != k) out_of_order = 1;
   }
+  in_order_ = !out_of_order;
 }
 
 void CellList::renumber() {

@@ -17,8 +17,10 @@ void apply(std::vector<T>& a, const std::vector<int>& order, std::vector<T>& scr
 }  // namespace
 
 void index_particles(const Particles& P, grid::CellList& cells, std::vector<std::uint8_t>& skip) {
-  skip.resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) skip[i] = P.kind[i] == Kind::lost;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(P.size());
+  skip.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) skip[i] = P.kind[i] == Kind::lost;
   cells.build(P.x, P.z, skip);
 }
 

@@ -78,8 +78,10 @@ struct Rates {
   std::vector<double> tau_xx, tau_xz, tau_zz;  // SPS: the stress this evaluation's gradient gives (else empty)
   double acc_max = 0;          // max |a| over fluid particles
   double dt_cv_min = 0;        // min h / (c + max_b |h u_ab.r_ab / (r_ab^2 + eta^2)|)
+  // sizes only: the evaluation writes every entry (a serial zero fill here cost the second
+  // thread ~2 % of its time waiting)
   void resize(std::size_t n) {
-    ax.assign(n, 0); az.assign(n, 0); drho.assign(n, 0); xu.assign(n, 0); xw.assign(n, 0);
+    ax.resize(n); az.resize(n); drho.resize(n); xu.resize(n); xw.resize(n);
   }
 };
 

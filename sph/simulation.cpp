@@ -66,6 +66,20 @@ void Simulation::damp_velocities(double factor) {
 // rollback()); a finite fluid particle outside the box is lost (marked, frozen, reported).
 void Simulation::check_particles() {
   const std::size_t n = P_.size();
+  // a parallel scan first: almost every step has nothing to report, and a serial pass over
+  // all particles left the second thread waiting
+  int flagged = 0;
+  const int ni = static_cast<int>(n);
+#pragma omp parallel for schedule(static) reduction(max : flagged)
+  for (int a = 0; a < ni; ++a) {
+    if (P_.kind[a] == Kind::lost) continue;
+    const double x = P_.x[a], z = P_.z[a];
+    const bool finite = std::isfinite(x) && std::isfinite(z) && std::isfinite(P_.u[a]) && std::isfinite(P_.w[a]) &&
+                        std::isfinite(P_.rho[a]);
+    const bool outside = x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max;
+    if (!finite || (P_.kind[a] == Kind::fluid && outside)) flagged = 1;
+  }
+  if (!flagged) return;
   const SymplecticIntegrator::State& before = integrator_.state_before();
   for (std::size_t a = 0; a < n; ++a) {
     if (P_.kind[a] == Kind::lost) continue;

@@ -23,11 +23,14 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   }
   const double half = 0.5 * dt;
 
-  s0_.x = P.x; s0_.z = P.z; s0_.u = P.u; s0_.w = P.w; s0_.rho = P.rho;
+  // the step-start state is copied in the predictor's own loop: a serial copy left the second
+  // thread waiting
+  for (auto* v : {&s0_.x, &s0_.z, &s0_.u, &s0_.w, &s0_.rho}) v->resize(n);
   const std::vector<double>&x0_ = s0_.x, &z0_ = s0_.z, &u0_ = s0_.u, &w0_ = s0_.w, &rho0_ = s0_.rho;
   const Rates& R = rates_;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
+    s0_.x[a] = P.x[a]; s0_.z[a] = P.z[a]; s0_.u[a] = P.u[a]; s0_.w[a] = P.w[a]; s0_.rho[a] = P.rho[a];
     if (P.kind[a] == Kind::fluid) {
       P.x[a] += half * (P.u[a] + R.xu[a]);
       P.z[a] += half * (P.w[a] + R.xw[a]);

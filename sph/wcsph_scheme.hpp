@@ -111,6 +111,7 @@ class WcsphScheme final : public Scheme {
     for (int a = 0; a < n; ++a) {
       const Kind ka = P.kind[a];
       if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
+      R.ax[a] = R.az[a] = R.drho[a] = R.xu[a] = R.xw[a] = 0.0;  // what a particle without rates keeps
       if (ka == Kind::lost || a >= indexed) continue;
       if (ka == Kind::wall && !Wall::wall_density_evolves) continue;
       const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
@@ -281,19 +282,48 @@ class WcsphScheme final : public Scheme {
   void derive(const Particles& P) {
     const int n = static_cast<int>(P.size());
     p_.resize(n); prho2_.resize(n); cs_.resize(n); vol_.resize(n); inv_rho_.resize(n); fluid_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) {
-      const double rho = P.rho[a];
-      const bool has_p = P.kind[a] == Kind::fluid || (P.kind[a] == Kind::wall && Wall::walls_have_pressure);
-      p_[a] = has_p ? eos_.pressure(rho) : 0.0;
-      prho2_[a] = p_[a] / (rho * rho);
-      cs_[a] = eos_.sound_speed(rho);
-      inv_rho_[a] = 1.0 / rho;
-      vol_[a] = P.m[a] / rho;
-      fluid_[a] = P.kind[a] == Kind::fluid ? 1.0 : 0.0;
-    }
-
+    if (eos_.gamma == 7.0) derive_with<true>(P);
+    else derive_with<false>(P);
   }
+  // In SIMD over restrict pointers where the EOS allows (gamma = 7: no call to std::pow): as a
+  // scalar loop its four divisions were ~9 % of the flume's time. The particle kinds, one byte
+  // each, stop GCC from vectorising the double arithmetic, so they get a second loop.
+  template <bool gamma7>
+  void derive_with(const Particles& P) {
+    const int n = static_cast<int>(P.size());
+    const TaitEos eos = eos_;
+    const double* __restrict rho_p = P.rho.data();
+    const double* __restrict m_p = P.m.data();
+    const Kind* __restrict kind_p = P.kind.data();
+    double* __restrict p = p_.data();
+    double* __restrict prho2 = prho2_.data();
+    double* __restrict cs = cs_.data();
+    double* __restrict inv_rho = inv_rho_.data();
+    double* __restrict vol = vol_.data();
+    double* __restrict fluid = fluid_.data();
+#pragma omp parallel
+    {
+#pragma omp for simd schedule(static)
+      for (int a = 0; a < n; ++a) {
+        const double rho = rho_p[a];
+        double pa, ca;
+        if constexpr (gamma7) { pa = eos.pressure7(rho); ca = eos.sound_speed7(rho); }
+        else { pa = eos.pressure(rho); ca = eos.sound_speed(rho); }
+        p[a] = pa;
+        prho2[a] = pa / (rho * rho);
+        cs[a] = ca;
+        inv_rho[a] = 1.0 / rho;
+        vol[a] = m_p[a] / rho;
+      }
+#pragma omp for schedule(static)
+      for (int a = 0; a < n; ++a) {
+        const Kind k = kind_p[a];
+        fluid[a] = k == Kind::fluid ? 1.0 : 0.0;
+        if (!(k == Kind::fluid || (k == Kind::wall && Wall::walls_have_pressure))) p[a] = prho2[a] = 0.0;
+      }
+    }
+  }
+
   ParticleView view(const Particles& P) const {
     return {P.x.data(), P.z.data(), P.u.data(), P.w.data(), P.rho.data(), P.m.data(), P.nx.data(), P.nz.data(),
             p_.data(), prho2_.data(), cs_.data(), vol_.data(), inv_rho_.data(), fluid_.data(), P.kind.data()};

@@ -7,6 +7,8 @@
 #include <random>
 #include <vector>
 
+#include <omp.h>
+
 #include "grid/cell_list.hpp"
 #include "sph/neighbour_list.hpp"
 
@@ -54,6 +56,53 @@ TEST(CellList, SkippedPointsAreNotIndexedAndOrderIsStable) {
   CellList cells(Box{0, 0, 1, 1}, 0.1);
   cells.build(x, z, skip);
   EXPECT_EQ(cells.sorted(), (std::vector<int>{0, 3, 2}));
+}
+
+// The build's per-point passes run in parallel: for 1, 2 and 3 threads the order is the
+// stable sort's (by cell, then by index), skipped points are left out, and every point's
+// candidates are exactly the points of its 3 x 3 cells.
+TEST(CellList, ParallelBuildEqualsTheStableSortForAnyThreadCount) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-0.1, 1.1), uz(0.0, 0.45);
+  const int n = 30011;  // not a multiple of the thread counts
+  std::vector<double> x(n), z(n);
+  std::vector<std::uint8_t> skip(n, 0);
+  for (int i = 0; i < n; ++i) {
+    x[i] = ux(rng); z[i] = uz(rng);
+    skip[i] = i % 17 == 3;
+  }
+  const Box box{0, 0, 1, 1};
+  const double h = 0.02;
+  // the reference: indices sorted by (cell, index), cells of h from the box's corner
+  const int nx = 50;
+  auto cx_of = [&](int i) { return std::clamp(static_cast<int>(std::floor(x[i] / h)), 0, nx - 1); };
+  auto cz_of = [&](int i) { return static_cast<int>(std::floor(z[i] / h)); };
+  auto cell_of = [&](int i) { return cz_of(i) * nx + cx_of(i); };
+  std::vector<int> expected;
+  for (int i = 0; i < n; ++i)
+    if (!skip[i]) expected.push_back(i);
+  std::stable_sort(expected.begin(), expected.end(), [&](int a, int b) { return cell_of(a) < cell_of(b); });
+  for (int threads : {1, 2, 3}) {
+    CellList cells(box, h);
+    omp_set_num_threads(threads);
+    cells.build(x, z, skip);
+    omp_set_num_threads(2);
+    ASSERT_EQ(cells.nx(), nx);
+    ASSERT_EQ(cells.sorted(), expected) << threads << " threads";
+    for (int k = 0; k < static_cast<int>(expected.size()); ++k) ASSERT_EQ(cells.cell_at(k), cell_of(expected[k]));
+    EXPECT_FALSE(cells.in_order());
+    // the cell offsets: a point's candidates are exactly the indexed points of its 3 x 3 cells
+    for (int k = 0; k < static_cast<int>(expected.size()); k += 97) {
+      const int a = expected[k];
+      std::vector<int> found, brute;
+      cells.for_each_candidate(x[a], z[a], [&](int j) { found.push_back(j); });
+      for (int j : expected)
+        if (std::abs(cx_of(j) - cx_of(a)) <= 1 && std::abs(cz_of(j) - cz_of(a)) <= 1) brute.push_back(j);
+      std::sort(found.begin(), found.end());
+      std::sort(brute.begin(), brute.end());
+      ASSERT_EQ(found, brute) << threads << " threads, point " << a;
+    }
+  }
 }
 
 // The solver's use of the list: the points re-ordered to it and renumbered, each point's

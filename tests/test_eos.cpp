@@ -29,3 +29,16 @@ TEST(TaitEos, GeneralGammaMatchesTheGamma7FastPath) {
   const TaitEos e7(1000.0, 20.0, 7.0), e7b(1000.0, 20.0, 7.0 + 1e-12);
   for (double rho : {990.0, 1000.0, 1020.0}) EXPECT_NEAR(e7.pressure(rho), e7b.pressure(rho), 1e-6 * (1 + std::abs(e7.pressure(rho))));
 }
+
+// The solver's SIMD derive calls pressure7 / sound_speed7 directly; everything else calls
+// pressure() / sound_speed(). They must agree to the bit, or a density would have two
+// pressures (GCC fused the last product and the - 1 only in the inlined fast path).
+TEST(TaitEos, Gamma7HelpersAreBitIdenticalToTheGeneralCalls) {
+  volatile double gamma = 7.0;  // a run-time value, as from a case file: no branch folded away
+  const TaitEos eos(1000.0, 34.3, gamma);
+  for (int k = 0; k <= 2000; ++k) {
+    const double rho = 980.0 + 0.0213 * k;
+    ASSERT_EQ(eos.pressure7(rho), eos.pressure(rho)) << rho;
+    ASSERT_EQ(eos.sound_speed7(rho), eos.sound_speed(rho)) << rho;
+  }
+}

@@ -30,6 +30,9 @@ void write_vtk_xml_atomically(const std::filesystem::path& file, vtkDataObject* 
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();
   w->SetCompressorTypeToZLib();
+  // zlib level 1, not VTK's 5: doubles compress little either way (80 k particles: files
+  // 3 % larger), and writing takes half the time (0.41 -> 0.22 s), time the run waits
+  w->SetCompressionLevel(1);
   // Write() can return 1 after a failed write (a full disk): the error code tells
   const int ok = w->Write();
   const unsigned long code = w->GetErrorCode();
