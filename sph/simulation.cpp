@@ -65,44 +65,43 @@ void Simulation::damp_velocities(double factor) {
 // Every particle, fluid or wall: a non-finite field is a blow-up (reported, left as is for
 // rollback()); a finite fluid particle outside the box is lost (marked, frozen, reported).
 void Simulation::check_particles() {
-  const std::size_t n = P_.size();
+  const int n = static_cast<int>(P_.size());
+  // the field that is not finite, else "" for a fluid particle outside the box, else nullptr
+  auto problem = [&](int a) -> const char* {
+    if (P_.kind[a] == Kind::lost) return nullptr;
+    const double x = P_.x[a], z = P_.z[a];
+    if (const char* field = !std::isfinite(x) ? "x" : !std::isfinite(z) ? "z" : !std::isfinite(P_.u[a]) ? "u"
+                          : !std::isfinite(P_.w[a]) ? "w" : !std::isfinite(P_.rho[a]) ? "rho" : nullptr)
+      return field;
+    const bool outside = x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max;
+    return P_.kind[a] == Kind::fluid && outside ? "" : nullptr;
+  };
   // a parallel scan first: almost every step has nothing to report, and a serial pass over
   // all particles left the second thread waiting
   int flagged = 0;
-  const int ni = static_cast<int>(n);
 #pragma omp parallel for schedule(static) reduction(max : flagged)
-  for (int a = 0; a < ni; ++a) {
-    if (P_.kind[a] == Kind::lost) continue;
-    const double x = P_.x[a], z = P_.z[a];
-    const bool finite = std::isfinite(x) && std::isfinite(z) && std::isfinite(P_.u[a]) && std::isfinite(P_.w[a]) &&
-                        std::isfinite(P_.rho[a]);
-    const bool outside = x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max;
-    if (!finite || (P_.kind[a] == Kind::fluid && outside)) flagged = 1;
-  }
+  for (int a = 0; a < n; ++a)
+    if (problem(a)) flagged = 1;
   if (!flagged) return;
   const SymplecticIntegrator::State& before = integrator_.state_before();
-  for (std::size_t a = 0; a < n; ++a) {
-    if (P_.kind[a] == Kind::lost) continue;
-    const double x = P_.x[a], z = P_.z[a];
-    const char* field = !std::isfinite(x) ? "x" : !std::isfinite(z) ? "z" : !std::isfinite(P_.u[a]) ? "u"
-                      : !std::isfinite(P_.w[a]) ? "w" : !std::isfinite(P_.rho[a]) ? "rho" : nullptr;
-    if (field) {
+  for (int a = 0; a < n; ++a) {
+    const char* field = problem(a);
+    if (!field) continue;
+    if (*field) {
       if (report_.nonfinite++ == 0) {
         report_.bad_id = P_.id[a];
         report_.bad_kind = P_.kind[a];
         report_.bad_field = field;
-        report_.bad_x = a < before.x.size() ? before.x[a] : x;
-        report_.bad_z = a < before.z.size() ? before.z[a] : z;
+        const std::size_t i = static_cast<std::size_t>(a);
+        report_.bad_x = i < before.x.size() ? before.x[i] : P_.x[a];
+        report_.bad_z = i < before.z.size() ? before.z[i] : P_.z[a];
       }
       continue;
     }
-    if (P_.kind[a] != Kind::fluid) continue;
-    if (x < box_.x_min || x > box_.x_max || z < box_.z_min || z > box_.z_max) {
-      report_.lost.push_back({P_.id[a], time_, x, z, P_.u[a], P_.w[a]});
-      P_.kind[a] = Kind::lost;
-      P_.u[a] = P_.w[a] = 0.0;
-      cells_current_ = false;
-    }
+    report_.lost.push_back({P_.id[a], time_, P_.x[a], P_.z[a], P_.u[a], P_.w[a]});
+    P_.kind[a] = Kind::lost;
+    P_.u[a] = P_.w[a] = 0.0;
+    cells_current_ = false;
   }
 }
 
