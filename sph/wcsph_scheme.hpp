@@ -111,9 +111,10 @@ class WcsphScheme final : public Scheme {
     for (int a = 0; a < n; ++a) {
       const Kind ka = P.kind[a];
       if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
-      R.ax[a] = R.az[a] = R.drho[a] = R.xu[a] = R.xw[a] = 0.0;  // what a particle without rates keeps
-      if (ka == Kind::lost || a >= indexed) continue;
-      if (ka == Kind::wall && !Wall::wall_density_evolves) continue;
+      if (ka == Kind::lost || a >= indexed || (ka == Kind::wall && !Wall::wall_density_evolves)) {
+        R.ax[a] = R.az[a] = R.drho[a] = R.xu[a] = R.xw[a] = 0.0;  // no rates (R is not zero-filled)
+        continue;
+      }
       const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
       Acc acc;
       VelocityGradient grad;
@@ -129,6 +130,8 @@ class WcsphScheme final : public Scheme {
         dt_cv = std::min(dt_cv, h_ / (s.cs + acc.mu_max));
         if constexpr (has_stress)
           visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, R.tau_xx[a], R.tau_xz[a], R.tau_zz[a], nu_t_[a]);
+      } else {
+        R.ax[a] = R.az[a] = R.xu[a] = R.xw[a] = 0.0;  // a wall: continuity only
       }
     }
     R.acc_max = std::sqrt(acc2_max);
