@@ -21,20 +21,20 @@
 namespace surfsph::app {
 
 struct RunOptions {
-  std::filesystem::path out_dir;  // empty: no files at all (tests, benchmarks)
+  std::filesystem::path out_dir{};  // empty: no files at all (tests, benchmarks)
   int threads = 0;                // 0: OpenMP's default
   bool progress = true;
   // Polled between steps: when it turns true the run stops cleanly (outputs and summary
   // written, status "interrupted"). The program sets it from SIGINT/SIGTERM.
   const volatile std::sig_atomic_t* stop = nullptr;
   // Continue from this checkpoint of the run in out_dir (`surfsph run --restart`).
-  std::optional<Checkpoint> resume;
+  std::optional<Checkpoint> resume{};
   // Fault injection for the tests (SURFSPH_FAULT): "kill-in-checkpoint:K" (SIGKILL in the
   // middle of this process's K-th checkpoint), "kill-in-output:K" (SIGKILL after particle
   // file K is written, before the .pvd lists it), "zero-density:S" (one fluid particle's density
   // set to 0 after step S: a blow-up), "throw-out:S:N" (N fluid particles moved out of the
   // domain after step S).
-  std::string fault;
+  std::string fault{};
 };
 
 // The output folder cannot be used (not creatable, not writable, full): exit 2, nothing run.

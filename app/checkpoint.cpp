@@ -62,7 +62,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     arr("x", P.x, "m"); arr("z", P.z, "m"); arr("u", P.u, "m/s"); arr("w", P.w, "m/s");
     arr("rho", P.rho, "kg/m^3"); arr("m", P.m, "kg/m");
     if (midway) midway();
-    arr("nx", P.nx, "1"); arr("nz", P.nz, "1");
+    arr("nx", P.nx, "1 or m"); arr("nz", P.nz, "1 or m");  // a unit normal (repulsive walls) or a ghost offset
     std::vector<double> kind(n);
     for (std::size_t a = 0; a < n; ++a) kind[a] = double(static_cast<int>(P.kind[a]));
     arr("kind", kind, "0 fluid, 1 wall, 2 lost");

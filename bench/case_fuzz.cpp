@@ -366,7 +366,7 @@ double particle_bound(const cases::CaseConfig& c) {
   for (const auto& b : g.fluid) n += ((b.x1 - b.x0) / dx + 1) * ((b.z1 - b.z0) / dx + 1);
   double outline = g.tank_length + 2 * g.tank_height + g.paddle_reach;
   for (std::size_t i = 1; i < g.bed.size(); ++i) outline += std::hypot(g.bed[i][0] - g.bed[i - 1][0], g.bed[i][1] - g.bed[i - 1][1]);
-  const double spacing = c.solver.wall == sph::WallType::dynamic ? dx : std::min(dx, c.solver.wall_spacing);
+  const double spacing = sph::wall_layers_like_fluid(c.solver.wall) ? dx : std::min(dx, c.solver.wall_spacing);
   n += (outline / spacing + 8.0 * (g.wall_layers + 2)) * (g.wall_layers + 2);
   return std::isfinite(n) ? n : 1e300;
 }

@@ -4,7 +4,8 @@
 //   dam break (Lobovsky et al. 2014): the front's RMS error against the measured one, and
 //     the impact pressure at the downstream wall's sensors (coupling/pressure_probes.hpp)
 //     against the measured median peaks; with the case's scheme (that of the reference
-//     codes) and with density diffusion;
+//     codes) and with density diffusion (the full report also: c0 = 10 sqrt(gH), mDBC walls,
+//     repulsive walls);
 //   still tank: the bed-pressure error and the largest spurious speed;
 //   flume (SF05): the wave height at G1 against the paddle's target, and the cost per period.
 #include <algorithm>
@@ -116,7 +117,7 @@ Row run(const std::string& case_name, const std::string& variant, const std::str
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
   app::ensure_writable(dir);
-  app::CaseRun cr(c, app::RunOptions{dir, threads, false, nullptr, std::nullopt, ""});
+  app::CaseRun cr(c, app::RunOptions{.out_dir = dir, .threads = threads, .progress = false});
   Row row{case_name, variant, dx, cr.run(), c, 0, c.t_end, "", nan, nlohmann::json::object()};
   row.neighbours = mean_neighbours(cr.simulation().particles(), 2.0 * c.solver.h);
   return row;
@@ -160,15 +161,17 @@ void score_dambreak(Row& w, const std::optional<analysis::Series>& ref) {
     analysis::Series dev = p;
     for (std::size_t i = 0; i < dev.size(); ++i) dev.y[i] -= p_slow.y[i];
     const analysis::Peak raw = analysis::peak(p, kImpactT0, kImpactT1), tr = analysis::peak(p_tr, kImpactT0, kImpactT1);
+    const analysis::Peak slow = analysis::peak(p_slow, kImpactT0, kImpactT1);  // as the reference codes' 5 ms averages (issue 7)
     const double t1 = std::min(kPlateauT1, T_end);
     const analysis::Moments plateau = analysis::moments(p, kPlateauT0, t1), noise = analysis::moments(dev, kPlateauT0, t1);
     const Sensor& s = kSensors[k];
-    nlohmann::json j = {{"z_mm", s.z_mm}, {"peak_raw", raw.y}, {"T_peak_raw", raw.t}, {"peak_1ms", tr.y}, {"T_peak_1ms", tr.t},
+    nlohmann::json j = {{"z_mm", s.z_mm}, {"peak_raw", raw.y}, {"T_peak_raw", raw.t}, {"peak_1ms", tr.y}, {"T_peak_1ms", tr.t}, {"peak_5ms", slow.y},
                         {"plateau_mean", plateau.mean}, {"plateau_noise", noise.std}, {"plateau_T", {kPlateauT0, t1}}};
     if (std::isfinite(s.measured)) {
       j["measured_median_peak"] = s.measured;
       j["peak_raw_over_measured"] = raw.y / s.measured;
       j["peak_1ms_over_measured"] = tr.y / s.measured;
+      j["peak_5ms_over_measured"] = slow.y / s.measured;
       worst = std::max(worst, std::abs(raw.y / s.measured - 1));
     }
     w.detail["pressure"][s.probe] = j;
@@ -187,8 +190,8 @@ void print_dambreak_detail(const Row& w) {
     if (!d["pressure"].contains(s.probe)) continue;
     const nlohmann::json& p = d["pressure"][s.probe];
     auto f = [&](const char* k) { return p[k].is_number() ? p[k].get<double>() : nan; };
-    std::printf("          %s z = %2.0f mm: peak/(rho g H) raw %6.2f (T %.2f), 1 ms %6.2f", s.probe, s.z_mm, f("peak_raw"),
-                f("T_peak_raw"), f("peak_1ms"));
+    std::printf("          %s z = %2.0f mm: peak/(rho g H) raw %6.2f (T %.2f), 1 ms %6.2f, 5 ms %5.2f", s.probe, s.z_mm, f("peak_raw"),
+                f("T_peak_raw"), f("peak_1ms"), f("peak_5ms"));
     if (std::isfinite(s.measured)) std::printf(", measured %.2f", s.measured);
     std::printf("; plateau %.2f, noise %.2f\n", f("plateau_mean"), f("plateau_noise"));
   }
@@ -237,13 +240,15 @@ void draw(const std::filesystem::path& png, const nlohmann::json& runs) {
   struct Key {
     std::string case_name, variant, metric, label;
   };
+  // eight curves, one per colour of the palette (the c0 = 10 sqrt(gH) and repulsive rows are
+  // in results.json and the printed table)
   const Key keys[] = {
       {"dambreak", "reference", "front_rms", "dam break: front RMS error (X), the case's scheme"},
       {"dambreak", "diffusion", "front_rms", "dam break: front RMS error (X), + density diffusion"},
-      {"dambreak", "repulsive", "front_rms", "dam break: front RMS error (X), repulsive walls"},
+      {"dambreak", "mdbc", "front_rms", "dam break: front RMS error (X), mDBC walls + density diffusion"},
       {"dambreak", "reference", "impact_peak_error", "dam break: impact peak |p/p_exp - 1| (worst of 3, 15, 30 mm), the case's scheme"},
       {"dambreak", "diffusion", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, + density diffusion"},
-      {"dambreak", "diff_c10", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, + density diffusion, c0 = 10 sqrt(gH)"},
+      {"dambreak", "mdbc", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, mDBC walls + density diffusion"},
       {"still", "case", "p_bed_error", "still tank: bed pressure |p/(rho g d) - 1|"},
       {"flume", "case", "G1_H_error", "flume: G1 wave height |H/H_target - 1|"}};
   viz::PlotSpec spec;
@@ -360,7 +365,9 @@ int report(const ReportOptions& o) {
         {"reference", {}}, {"diffusion", {"sph.density=\"fourtakas2019\""}}};
     if (!o.quick) {
       variants.push_back({"diff_c10", {"sph.density=\"fourtakas2019\"", "fluid.c0_coefficient=10.0"}});
-      // the other boundary treatment: Monaghan-Kos repulsive walls (README: not yet usable)
+      // the other boundary treatments: mDBC (with the density diffusion it needs) and
+      // Monaghan-Kos repulsive walls (README: not yet usable)
+      variants.push_back({"mdbc", {"sph.density=\"fourtakas2019\"", "boundary.type=\"mdbc\""}});
       variants.push_back({"repulsive", {"boundary.type=\"repulsive\""}});
     }
     for (const auto& [variant, extra] : variants)

@@ -697,7 +697,12 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
   }
   {
     Section b = top.table("boundary");
-    s.wall = b.choice("type", {"dynamic", "repulsive"}, "dynamic") == "repulsive" ? sph::WallType::repulsive : sph::WallType::dynamic;
+    const std::string wall = b.choice("type", {"dynamic", "mdbc", "repulsive"}, "dynamic");
+    s.wall = wall == "repulsive" ? sph::WallType::repulsive : wall == "mdbc" ? sph::WallType::mdbc : sph::WallType::dynamic;
+    if (s.wall == sph::WallType::mdbc && s.density != sph::DensityTreatment::molteni2009 && s.density != sph::DensityTreatment::fourtakas2019)
+      b.fail("type", "\"mdbc\" needs density diffusion (sph.density = \"fourtakas2019\" or \"molteni2009\"), as English et al. (2021) "
+                     "use it: without it the wall densities, extrapolated from the fluid's, feed its density noise back and still "
+                     "water turns unstable within 0.2 s");
     g.wall_layers = static_cast<int>(b.integer("layers", 1, 8, 2));
     s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
     if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");

@@ -29,16 +29,35 @@ Vec left_normal(const Vec& a, const Vec& b) {
   return {-dz / l, dx / l};
 }
 
-double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+Vec closest_on_segment(const Vec& p, const Vec& a, const Vec& b) {
   const double dx = b[0] - a[0], dz = b[1] - a[1];
   const double t = std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / (dx * dx + dz * dz), 0.0, 1.0);
-  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dz);
+  return {a[0] + t * dx, a[1] + t * dz};
+}
+
+double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
+  const Vec c = closest_on_segment(p, a, b);
+  return std::hypot(p[0] - c[0], p[1] - c[1]);
 }
 
 double distance_to_outline(const Vec& p, const std::vector<Vec>& pts) {
   double d = 1e300;
   for (std::size_t i = 1; i < pts.size(); ++i) d = std::min(d, point_segment_distance(p, pts[i - 1], pts[i]));
   return d;
+}
+
+// The vector from a wall particle to its ghost node, its mirror image through the nearest
+// point of the tank outline (mDBC, sph/boundary_mdbc_english2021.hpp): across a wall along
+// its normal, and through the corner point beyond a corner, as English et al. (2021) do.
+Vec ghost_offset(const Vec& p, const std::vector<Vec>& pts) {
+  Vec best{0, 0};
+  double d2 = 1e300;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const Vec c = closest_on_segment(p, pts[i - 1], pts[i]);
+    const double e2 = (c[0] - p[0]) * (c[0] - p[0]) + (c[1] - p[1]) * (c[1] - p[1]);
+    if (e2 < d2) d2 = e2, best = {2.0 * (c[0] - p[0]), 2.0 * (c[1] - p[1])};
+  }
+  return best;
 }
 
 // Hydrostatic pressure at a wall particle: that of the water it holds up, taken at the
@@ -84,15 +103,17 @@ Scene build_scene(const CaseConfig& c) {
   }
   scene.fluid = P.size();
 
-  // Walls. Dynamic ones: `wall_layers` layers of spacing dx outside the fluid. Along
-  // horizontal and vertical segments they are the fluid's own lattice continued through
-  // the wall (so wall and fluid rows line up and corners fill without gaps); along
-  // inclined segments, lines offset by (k + 1/2) dx. Repulsive ones: one line on the wall
-  // at spacing Δb.
-  const bool dynamic = s.wall == sph::WallType::dynamic;
+  // Walls. Dynamic (and mDBC) ones: `wall_layers` layers of spacing dx outside the fluid.
+  // Along horizontal and vertical segments they are the fluid's own lattice continued
+  // through the wall (so wall and fluid rows line up and corners fill without gaps); along
+  // inclined segments, lines offset by (k + 1/2) dx. Each carries the offset to its ghost
+  // node in (nx, nz). Repulsive ones: one line on the wall at spacing Δb, carrying the
+  // wall's unit normal.
+  const bool dynamic = sph::wall_layers_like_fluid(s.wall);
   const int layers = dynamic ? g.wall_layers : 1;
   std::map<std::pair<long long, long long>, std::vector<Vec>> near;  // wall points by dx cell
-  auto add_wall = [&](double x, double z, const Vec& nrm) {
+  // `nrm`: the unit normal of a repulsive wall; dynamic walls take their ghost offset unless given
+  auto add_wall = [&](double x, double z, const Vec& nrm, const Vec* ghost = nullptr) {
     const long long cx = std::llround(std::floor(x / dx)), cz = std::llround(std::floor(z / dx));
     for (long long i = cx - 1; i <= cx + 1; ++i)
       for (long long j = cz - 1; j <= cz + 1; ++j) {
@@ -103,7 +124,8 @@ Scene build_scene(const CaseConfig& c) {
       }
     near[{cx, cz}].push_back({x, z});
     const double rho = dynamic ? eos.density(hydrostatic_pressure(g, s.rho0, s.g, x, z)) : s.rho0;
-    P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, nrm[0], nrm[1]);
+    const Vec geo = !dynamic ? nrm : ghost ? *ghost : ghost_offset({x, z}, line);
+    P.add(sph::Kind::wall, x, z, rho * dx * dx, rho, geo[0], geo[1]);
   };
   for (std::size_t seg = 1; seg < line.size(); ++seg) {
     const Vec a = line[seg - 1], b = line[seg];
@@ -146,7 +168,10 @@ Scene build_scene(const CaseConfig& c) {
       if (P.x[a] < 0 && P.z[a] > z_bed0) P.moving[a] = 1;
     const int n_back = static_cast<int>(std::ceil((g.paddle_reach + dx) / dx)) + layers;
     for (int k = 0; k < layers; ++k)
-      for (int i = 0; i < n_back; ++i) add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0});
+      for (int i = 0; i < n_back; ++i) {
+        const Vec up{0.0, 2.0 * (k + 0.5) * dx};  // the bed behind the paddle: mirrored across it
+        add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0}, &up);
+      }
   }
   scene.walls = P.size() - scene.fluid;
 

@@ -11,6 +11,7 @@ namespace surfsph::sph {
 struct BoundaryDynamicCrespo2007 {
   static constexpr const char* name = "dynamic";
   static constexpr bool wall_density_evolves = true;
+  static constexpr bool walls_from_ghosts = false;
   static constexpr bool walls_in_shepard = true;
   static constexpr bool walls_have_pressure = true;
   // fluid particle a, wall particle b: the fluid's own continuity, pressure-gradient and

@@ -24,6 +24,7 @@ namespace surfsph::sph {
 struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr const char* name = "repulsive";
   static constexpr bool wall_density_evolves = false;
+  static constexpr bool walls_from_ghosts = false;
   static constexpr bool walls_in_shepard = false;
   static constexpr bool walls_have_pressure = false;
   static constexpr bool walls_as_fluid = false;  // fluid_side below, not the fluid's terms

@@ -8,7 +8,9 @@ namespace surfsph::sph {
 enum class KernelType { cubic, wendland };
 enum class ViscosityType { artificial, laminar, laminar_sps };
 enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
-enum class WallType { dynamic, repulsive };
+enum class WallType { dynamic, repulsive, mdbc };
+// dynamic and mdbc walls share the layout: layers of fluid-like particles outside the fluid
+inline bool wall_layers_like_fluid(WallType w) { return w != WallType::repulsive; }
 
 struct SolverConfig {
   KernelType kernel = KernelType::wendland;

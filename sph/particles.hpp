@@ -18,8 +18,9 @@ enum class Kind : std::uint8_t {
 struct Particles {
   // state
   std::vector<double> x, z, u, w, rho, m;
-  // outward-free wall normal (unit, pointing into the fluid); zero for fluid particles.
-  // Used by the repulsive boundary only.
+  // A wall particle's geometry, zero for fluid particles: for repulsive walls the wall's unit
+  // normal (into the fluid); for dynamic and mDBC walls the vector from the particle to its
+  // ghost node, its mirror image across the wall surface (used by mDBC).
   std::vector<double> nx, nz;
   std::vector<Kind> kind;
   std::vector<std::uint32_t> id;  // stable across re-sorting

@@ -1,11 +1,12 @@
 // make_scheme: resolves the run-time choices of SolverConfig into one WcsphScheme
-// instantiation (2 kernels x 3 viscosities x 3 diffusions x 2 XSPH x 2 walls).
+// instantiation (2 kernels x 3 viscosities x 3 diffusions x 2 XSPH x 3 walls).
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <variant>
 
 #include "sph/boundary_dynamic_crespo2007.hpp"
+#include "sph/boundary_mdbc_english2021.hpp"
 #include "sph/boundary_repulsive_monaghan_kos1999.hpp"
 #include "sph/density_diffusion_fourtakas2019.hpp"
 #include "sph/density_diffusion_molteni2009.hpp"
@@ -28,6 +29,7 @@ std::string name_of(const T&) {
   else if constexpr (std::is_same_v<T, NoTerm>) return "";
   else if constexpr (std::is_same_v<T, BoundaryDynamicCrespo2007>) return "dynamic boundary particles (Crespo et al. 2007)";
   else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>) return "repulsive boundary particles (Monaghan & Kos 1999)";
+  else if constexpr (std::is_same_v<T, BoundaryMdbcEnglish2021>) return "modified dynamic boundary particles, mDBC (English et al. 2021)";
   else return std::string("XSPH (Monaghan 1989)");
 }
 }  // namespace
@@ -39,7 +41,7 @@ std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   using KernelV = std::variant<CubicSpline, Wendland>;
   using ViscV = std::variant<ArtificialViscosityMonaghan1992, LaminarViscosityLoShao2002, LaminarSps>;
   using DiffV = std::variant<NoTerm, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019>;
-  using WallV = std::variant<BoundaryDynamicCrespo2007, BoundaryRepulsiveMonaghanKos1999>;
+  using WallV = std::variant<BoundaryDynamicCrespo2007, BoundaryRepulsiveMonaghanKos1999, BoundaryMdbcEnglish2021>;
 
   KernelV kernel = c.kernel == KernelType::cubic ? KernelV{CubicSpline(c.h)} : KernelV{Wendland(c.h)};
   ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h}};
@@ -50,8 +52,10 @@ std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef};
   if (c.density == DensityTreatment::fourtakas2019)
     diff = DensityDiffusionFourtakas2019{diff_coef, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
-  WallV wall = c.wall == WallType::dynamic ? WallV{BoundaryDynamicCrespo2007{}}
-                                           : WallV{BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0}};
+  WallV wall = BoundaryDynamicCrespo2007{};
+  if (c.wall == WallType::repulsive)
+    wall = BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0};
+  if (c.wall == WallType::mdbc) wall = BoundaryMdbcEnglish2021{c.rho0};
   const bool xsph_on = c.xsph_eps > 0.0;
 
   return std::visit(

@@ -18,6 +18,9 @@ class Scheme {
   virtual ~Scheme() = default;
   // Rates of every particle at the current state; `cells` must be built on P's positions.
   virtual void evaluate(const Particles& P, const grid::CellList& cells, Rates& R) = 0;
+  // Sets the wall particles' state from the fluid's before an evaluation, where the boundary
+  // treatment asks for it (mDBC: their density from their ghost nodes); a no-op otherwise.
+  virtual void prepare_walls(Particles& P, const grid::CellList& cells) = 0;
   // Shepard density filter: rho_a <- Σ_b m_b W_ab / Σ_b V_b W_ab (fluid particles).
   virtual void shepard_filter(Particles& P, const grid::CellList& cells) = 0;
   // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2) over fluid

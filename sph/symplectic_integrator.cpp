@@ -14,6 +14,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   };
 
   sort_by_cell(P, cells, skip_, order_);
+  scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
   adopt_stress(P, rates_);
   double dt = cfg_.fixed_dt;
@@ -58,6 +59,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
       for (auto* v : {&s0_.x, &s0_.z, &s0_.u, &s0_.w, &s0_.rho}) permute_array(*v, order_, scratch_);
     ++mid_step_sorts_;
   }
+  scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
   adopt_stress(P, rates_);
 #pragma omp parallel for schedule(static)
@@ -66,7 +68,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     const double eps = -R.drho[a] / P.rho[a] * dt;
     const double rho = rho0_[a] * (2.0 - eps) / (2.0 + eps);
     if (P.kind[a] == Kind::wall) {
-      P.rho[a] = wall_rho(rho);
+      if (cfg_.wall != WallType::mdbc) P.rho[a] = wall_rho(rho);  // mDBC: set from the ghosts (prepare_walls)
       if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
       continue;
     }

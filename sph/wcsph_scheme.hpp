@@ -61,6 +61,10 @@ class WcsphScheme final : public Scheme {
     pair_pass(P, cells, V, R);
   }
 
+  void prepare_walls(Particles& P, const grid::CellList& cells) override {
+    if constexpr (Wall::walls_from_ghosts) wall_.set_wall_densities(P, cells, kernel_);
+  }
+
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
     const int n = static_cast<int>(P.size());
     filtered_.resize(n);

@@ -21,7 +21,7 @@ TEST(StillTank, StaysStillShortVersion) {
   c.t_end = 2.0;
   c.output.diagnostics_interval = 0.01;
   const auto out = surfsph::testing::scratch_dir("still_tank_run");
-  app::CaseRun run(c, {out, 2, false});
+  app::CaseRun run(c, {.out_dir = out, .threads = 2, .progress = false});
   const app::RunResult r = run.run();
   const double d = c.geometry.fluid.front().z1, g = c.solver.g;
   const double p_ref = c.solver.rho0 * g * d, u_ref = std::sqrt(g * d);
@@ -72,7 +72,7 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   cases::CaseConfig c = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
   ASSERT_DOUBLE_EQ(c.solver.dx, 0.01);
   c.t_end = 0.45;  // T = 2.57: the compared points end at T = 2.5 (the case goes on to the impact)
-  app::CaseRun run(c, {"", 2, false});
+  app::CaseRun run(c, {.threads = 2, .progress = false});
   const app::RunResult r = run.run();
   const auto& blk = c.geometry.fluid.front();
   const double H = blk.z1 - blk.z0, L = blk.x1, g = c.solver.g;
@@ -100,7 +100,7 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
                                          {"sph.dx=0.02", "wavemaker.ramp_periods=1", "time.t_end=12.1", "time.settle=0.5",
                                           "output.particles=false", "grid.vti_interval=5.0",
                                           "gauges.fields=[\"u\"]"});
-  app::CaseRun run(c, {out, 2, false});
+  app::CaseRun run(c, {.out_dir = out, .threads = 2, .progress = false});
   const app::RunResult r = run.run();
   ASSERT_TRUE(r.completed()) << r.status;
   EXPECT_EQ(r.mass_drift, 0.0);

@@ -74,6 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"malformed", good + "\n[time\n", "not a valid TOML file"},
         BadCase{"repulsive_spacing", good + "[boundary]\ntype = \"repulsive\"\nrepulsive_spacing = 1e-9\n",
                 "key 'boundary.repulsive_spacing': must be at least dx/10"},
+        BadCase{"mdbc_without_diffusion", good + "[boundary]\ntype = \"mdbc\"\n",
+                "key 'boundary.type': \"mdbc\" needs density diffusion"},
         BadCase{"missing_key", replace(good, "tank_length = 0.4\n", ""), "key 'geometry.tank_length': missing"}),
     [](const auto& info) { return std::string(info.param.name); });
 

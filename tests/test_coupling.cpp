@@ -167,8 +167,9 @@ TEST(Coupler, GridFieldsMaskAndSolidBed) {
       } else if (grid::is_wet(f.state[n])) {
         ++wet;
         // the hydrostatic start: p = rho0 g (d - z) within 2 % away from bed and surface
-        if (f.state[n] == grid::NodeState::interior && z > 2 * t.c.solver.h && z < 0.2 - 2 * t.c.solver.h)
+        if (f.state[n] == grid::NodeState::interior && z > 2 * t.c.solver.h && z < 0.2 - 2 * t.c.solver.h) {
           EXPECT_NEAR(f.at("p").values[n] / (1000.0 * 9.81 * (0.2 - z)), 1.0, 0.02) << x << " " << z;
+        }
       }
     }
   EXPECT_GT(solid, 20u);  // under the slope

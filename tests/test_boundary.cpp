@@ -1,0 +1,157 @@
+// Boundary treatments: mDBC's wall densities against a linear density field they must
+// reproduce exactly, still water on mDBC walls, and the gap after the dam break's impact.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "app/case_run.hpp"
+#include "cases/geometry.hpp"
+#include "sph/eos_tait.hpp"
+#include "sph/scheme.hpp"
+#include "sph/simulation.hpp"
+#include "testing.hpp"
+
+using namespace surfsph;
+
+namespace {
+
+cases::CaseConfig tank_case(const std::string& name, const std::string& wall, double depth) {
+  const std::string toml = "[geometry]\ntank_length = 0.6\ntank_height = 0.5\n[[geometry.fluid]]\nx = [0.0, 0.6]\nz = [0.0, " +
+                           std::to_string(depth) + "]\n[fluid]\nc0_coefficient = 10.0\n[sph]\ndx = 0.01\nkernel = \"wendland\"\ndensity = \"fourtakas2019\"\n" +
+                           "[boundary]\ntype = \"" + wall + "\"\n[time]\nt_end = 1.0\n";
+  return cases::load_case(surfsph::testing::write_case(name, toml));
+}
+
+}  // namespace
+
+// A first-order consistent extrapolation is exact for a linear field whatever the
+// neighbours' layout, a support cut by the walls included: every wall particle whose ghost
+// node lies in the water, clear of its surface (both layers, the side walls and the corners,
+// whose ghosts are mirrored through the corner point), must get rho(r_a) of the field to
+// round-off.
+TEST(Mdbc, WallDensityIsTheLinearExtrapolationOfTheFluids) {
+  const cases::CaseConfig c = tank_case("mdbc_linear", "mdbc", 0.3);
+  cases::Scene scene = cases::build_scene(c);
+  sph::Particles& P = scene.particles;
+  const double rho0 = c.solver.rho0;
+  auto field = [&](double x, double z) { return rho0 * (1.02 + 0.03 * x - 0.05 * z); };  // > rho0 in the tank and its walls
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::fluid) continue;
+    P.rho[a] = field(P.x[a], P.z[a]);
+    P.m[a] = P.rho[a] * c.solver.dx * c.solver.dx;
+  }
+  auto scheme = sph::make_scheme(c.solver);
+  grid::CellList cells(scene.box, 0.5 * scheme->support() * 1.05, 2);
+  std::vector<std::uint8_t> skip;
+  std::vector<int> order;
+  sph::sort_by_cell(P, cells, skip, order);
+  scheme->prepare_walls(P, cells);
+
+  const double support = scheme->support();
+  int checked = 0, corners = 0, second_layer = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::wall) continue;
+    const double gx = P.x[a] + P.nx[a], gz = P.z[a] + P.nz[a];
+    if (!(gz > 0 && gz < 0.3 - support && gx > 0 && gx < 0.6)) continue;  // a ghost in the water, clear of its surface
+    EXPECT_NEAR(P.rho[a], field(P.x[a], P.z[a]), 1e-9 * rho0) << "wall particle at " << P.x[a] << ", " << P.z[a];
+    corners += (P.x[a] < 0 || P.x[a] > 0.6) && P.z[a] < 0;
+    second_layer += std::abs(P.nx[a]) + std::abs(P.nz[a]) > 2.5 * c.solver.dx;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+  EXPECT_GT(second_layer, 60);
+  EXPECT_EQ(corners, 8);  // 2 x 2 particles beyond each bottom corner, mirrored through the corner point
+  // a dry wall (its ghost in the air above the water) reads rho0
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::wall && P.z[a] + P.nz[a] > 0.3 + support) {
+      EXPECT_EQ(P.rho[a], rho0);
+    }
+}
+
+// Still water on mDBC walls (cases/still_tank.toml with mDBC and the density diffusion it
+// needs, 2 s after the case's settling, as StillTank.StaysStillShortVersion): the still-tank criteria of issue 2, and the bed's
+// wall particles at the hydrostatic pressure of their own depth, which mDBC's extrapolation
+// gives them (dynamic walls take whatever pressure holds the fluid up).
+TEST(Mdbc, StillTankStaysStillWithHydrostaticWalls) {
+  cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml");
+  c.solver.wall = sph::WallType::mdbc;
+  c.solver.density = sph::DensityTreatment::fourtakas2019;
+  c.t_end = 2.0;
+  c.output.diagnostics_interval = 0.01;
+  c.output.particles = false;
+  app::CaseRun run(c, {.threads = 2, .progress = false});
+  const app::RunResult r = run.run();
+  const double d = c.geometry.fluid.front().z1, g = c.solver.g, rho0 = c.solver.rho0;
+  double p_err = 0, u_max = 0;
+  for (const auto& row : r.diagnostics) {
+    p_err = std::max(p_err, std::abs(row.p_bed / (rho0 * g * d) - 1.0));
+    u_max = std::max(u_max, row.d.u_max);
+    EXPECT_EQ(row.outside_tank, 0u) << "t = " << row.t;
+  }
+  EXPECT_LT(p_err, 0.02);
+  EXPECT_LT(u_max, 0.02 * std::sqrt(g * d));
+  const std::size_t n = r.diagnostics.size();
+  double k1 = 0, k2 = 0;
+  for (std::size_t i = 0; i < n; ++i) (i < n / 2 ? k1 : k2) += r.diagnostics[i].d.kinetic;
+  EXPECT_LE(k2 / (n - n / 2), k1 / (n / 2));
+  EXPECT_EQ(r.lost, 0u);
+
+  const sph::Particles& P = run.simulation().particles();
+  const sph::TaitEos eos(rho0, c.solver.c0, c.solver.gamma);
+  const double dx = c.solver.dx, L = c.geometry.tank_length;
+  int bed = 0;
+  double worst = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::wall || P.x[a] < 0.2 * L || P.x[a] > 0.8 * L || P.z[a] > 0 || P.z[a] < -dx) continue;
+    worst = std::max(worst, std::abs(eos.pressure(P.rho[a]) / (rho0 * g * (d - P.z[a])) - 1.0));
+    ++bed;
+  }
+  std::printf("  mDBC still tank: bed pressure error %.2f %%, max speed %.2f %% of sqrt(g d), bed walls' pressure within %.2f %% of hydrostatic\n",
+              100 * p_err, 100 * u_max / std::sqrt(g * d), 100 * worst);
+  EXPECT_GE(bed, 50);
+  EXPECT_LT(worst, 0.03);
+}
+
+// The dam break's impact on the downstream wall (10 mm, to t = 0.8 s, T = 4.6): dynamic
+// walls hold the water 1.4 dx off the wall and the bed afterwards, on wall particles at 18
+// times its pressure; mDBC walls let it lie on them at the lattice's dx/2.
+TEST(Mdbc, NoGapBetweenWaterAndWallAfterTheDamBreakImpact) {
+  auto gaps = [](sph::WallType wall) {
+    cases::CaseConfig c = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
+    c.solver.wall = wall;
+    c.solver.density = sph::DensityTreatment::fourtakas2019;
+    c.output.particles = false;
+    c.coupling.grid.enabled = false;
+    app::CaseRun run(c, {.threads = 2, .progress = false});
+    run.run();
+    const sph::Particles& P = run.simulation().particles();
+    const double L = c.geometry.tank_length, dx = c.solver.dx;
+    // the first fluid column at the wall (z in 2-10 cm) and the first row on the bed (x 1.2-1.5 m)
+    double x_max = -1, z_min = 1;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.kind[a] != sph::Kind::fluid) continue;
+      if (P.z[a] > 0.02 && P.z[a] < 0.1) x_max = std::max(x_max, P.x[a]);
+      if (P.x[a] > 1.2 && P.x[a] < 1.5) z_min = std::min(z_min, P.z[a]);
+    }
+    double sx = 0, sz = 0;
+    int nx = 0, nz = 0;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.kind[a] != sph::Kind::fluid) continue;
+      if (P.z[a] > 0.02 && P.z[a] < 0.1 && P.x[a] > x_max - 0.5 * dx) sx += L - P.x[a], ++nx;
+      if (P.x[a] > 1.2 && P.x[a] < 1.5 && P.z[a] < z_min + 0.5 * dx) sz += P.z[a], ++nz;
+    }
+    return std::pair{sx / nx / dx, sz / nz / dx};
+  };
+  const auto [wall_dyn, bed_dyn] = gaps(sph::WallType::dynamic);
+  const auto [wall_mdbc, bed_mdbc] = gaps(sph::WallType::mdbc);
+  std::printf("  after the impact, in dx: dynamic walls: wall gap %.2f, bed gap %.2f; mDBC: %.2f, %.2f\n", wall_dyn, bed_dyn, wall_mdbc,
+              bed_mdbc);
+  EXPECT_GT(wall_dyn, 1.2);  // the gap this treatment removes (so the check below can fail)
+  EXPECT_GT(bed_dyn, 1.2);
+  EXPECT_LT(wall_mdbc, 0.7);
+  EXPECT_LT(bed_mdbc, 0.7);
+}
