@@ -1,78 +1,22 @@
-// make_scheme: resolves the run-time choices of SolverConfig into one WcsphScheme
-// instantiation (2 kernels x 3 viscosities x 3 diffusions x 2 XSPH x 3 walls).
-#include <cmath>
+// make_scheme: picks the boundary treatment; the rest of SolverConfig's run-time choices are
+// resolved into one WcsphScheme instantiation by make_scheme_with (sph/scheme_factory.hpp).
 #include <stdexcept>
-#include <string>
-#include <variant>
 
-#include "sph/boundary_dynamic_crespo2007.hpp"
-#include "sph/boundary_mdbc_english2021.hpp"
-#include "sph/boundary_repulsive_monaghan_kos1999.hpp"
-#include "sph/density_diffusion_fourtakas2019.hpp"
-#include "sph/density_diffusion_molteni2009.hpp"
-#include "sph/kernels.hpp"
-#include "sph/laminar_viscosity_lo_shao2002.hpp"
-#include "sph/sps_dalrymple_rogers2006.hpp"
-#include "sph/wcsph_scheme.hpp"
-#include "sph/xsph_monaghan1989.hpp"
+#include "sph/scheme_factory.hpp"
 
 namespace surfsph::sph {
 
-namespace {
-template <class T>
-std::string name_of(const T&) {
-  if constexpr (std::is_same_v<T, ArtificialViscosityMonaghan1992>) return "artificial viscosity (Monaghan 1992)";
-  else if constexpr (std::is_same_v<T, LaminarViscosityLoShao2002>) return "laminar viscosity (Lo & Shao 2002)";
-  else if constexpr (std::is_same_v<T, LaminarSps>) return "laminar viscosity (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006)";
-  else if constexpr (std::is_same_v<T, DensityDiffusionMolteni2009>) return "density diffusion (Molteni & Colagrossi 2009)";
-  else if constexpr (std::is_same_v<T, DensityDiffusionFourtakas2019>) return "density diffusion (Fourtakas et al. 2019)";
-  else if constexpr (std::is_same_v<T, NoTerm>) return "";
-  else if constexpr (std::is_same_v<T, BoundaryDynamicCrespo2007>) return "dynamic boundary particles (Crespo et al. 2007)";
-  else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>) return "repulsive boundary particles (Monaghan & Kos 1999)";
-  else if constexpr (std::is_same_v<T, BoundaryMdbcEnglish2021>) return "modified dynamic boundary particles, mDBC (English et al. 2021)";
-  else return std::string("XSPH (Monaghan 1989)");
-}
-}  // namespace
-
 std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (!(c.h > 0)) throw std::invalid_argument("make_scheme: h must be positive");
-  const double diff_coef = 2.0 * c.delta * c.h * c.c0;
-
-  using KernelV = std::variant<CubicSpline, Wendland>;
-  using ViscV = std::variant<ArtificialViscosityMonaghan1992, LaminarViscosityLoShao2002, LaminarSps>;
-  using DiffV = std::variant<NoTerm, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019>;
-  using WallV = std::variant<BoundaryDynamicCrespo2007, BoundaryRepulsiveMonaghanKos1999, BoundaryMdbcEnglish2021>;
-
-  KernelV kernel = c.kernel == KernelType::cubic ? KernelV{CubicSpline(c.h)} : KernelV{Wendland(c.h)};
-  ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h}};
-  if (c.viscosity == ViscosityType::laminar) visc = LaminarViscosityLoShao2002{c.nu};
-  if (c.viscosity == ViscosityType::laminar_sps)
-    visc = LaminarSps{{c.nu}, {std::pow(c.sps_cs * c.dx, 2), c.sps_ci * c.dx * c.dx}};
-  DiffV diff = NoTerm{};
-  if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef};
-  if (c.density == DensityTreatment::fourtakas2019)
-    diff = DensityDiffusionFourtakas2019{diff_coef, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
-  WallV wall = BoundaryDynamicCrespo2007{};
-  if (c.wall == WallType::repulsive)
-    wall = BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0};
-  if (c.wall == WallType::mdbc) wall = BoundaryMdbcEnglish2021{c.rho0};
-  const bool xsph_on = c.xsph_eps > 0.0;
-
-  return std::visit(
-      [&](auto k, auto v, auto d, auto wl) -> std::unique_ptr<Scheme> {
-        using K = decltype(k);
-        std::string desc = std::string(K::name) + " kernel, " + name_of(v);
-        if (!name_of(d).empty()) desc += ", " + name_of(d);
-        if (c.density == DensityTreatment::shepard) desc += ", Shepard filter every " + std::to_string(c.shepard_period) + " steps";
-        desc += ", " + name_of(wl);
-        if (xsph_on) {
-          desc += ", XSPH eps=" + std::to_string(c.xsph_eps);
-          return std::make_unique<WcsphScheme<K, decltype(v), decltype(d), XsphMonaghan1989<K>, decltype(wl)>>(
-              c, k, v, d, XsphMonaghan1989<K>{c.xsph_eps, k}, wl, desc);
-        }
-        return std::make_unique<WcsphScheme<K, decltype(v), decltype(d), NoTerm, decltype(wl)>>(c, k, v, d, NoTerm{}, wl, desc);
-      },
-      kernel, visc, diff, wall);
+  switch (c.wall) {
+    case WallType::repulsive:
+      return make_scheme_with(c, BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0});
+    case WallType::mdbc:
+      return make_scheme_with(c, BoundaryMdbcEnglish2021{c.rho0});
+    case WallType::dynamic:
+      break;
+  }
+  return make_scheme_with(c, BoundaryDynamicCrespo2007{});
 }
 
 }  // namespace surfsph::sph
