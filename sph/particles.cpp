@@ -43,12 +43,9 @@ void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) apply(*a, order, scratch_);
   for (auto* a : {&tau_xx, &tau_xz, &tau_zz})
     if (a->size() == size()) apply(*a, order, scratch_);
-  std::vector<std::uint8_t> sm;
-  apply(moving, order, sm);
-  std::vector<Kind> sk;
-  apply(kind, order, sk);
-  std::vector<std::uint32_t> si;
-  apply(id, order, si);
+  apply(moving, order, scratch_moving_);
+  apply(kind, order, scratch_kind_);
+  apply(id, order, scratch_id_);
 }
 
 void Particles::shrink_to_fit() {

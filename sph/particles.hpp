@@ -57,7 +57,12 @@ struct Particles {
   void shrink_to_fit();
 
  private:
-  std::vector<double> scratch_;  // reused by permute()
+  // reused by permute(): after a re-sort each holds the previous order's array, so no
+  // re-sort allocates
+  std::vector<double> scratch_;
+  std::vector<std::uint8_t> scratch_moving_;
+  std::vector<Kind> scratch_kind_;
+  std::vector<std::uint32_t> scratch_id_;
 };
 
 // Builds `cells` on every particle that is not lost (`skip` is reused scratch).
