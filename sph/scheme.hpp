@@ -27,6 +27,9 @@ class Scheme {
   // neighbours, with the kernel-gradient correction (vorticity_bonet_lok1999.hpp).
   virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;
   virtual double support() const = 0;
+  // Whether wall particles' densities follow continuity (dynamic walls); otherwise the
+  // integrator leaves them as they are (repulsive: rho0; mDBC: set by prepare_walls).
+  virtual bool wall_density_evolves() const = 0;
   // The SPS eddy viscosity nu_t of each particle at the last force evaluation (m^2/s), or
   // nullptr when the scheme has no SPS closure.
   virtual const std::vector<double>* eddy_viscosity() const { return nullptr; }

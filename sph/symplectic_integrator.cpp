@@ -13,6 +13,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;
   };
 
+  const bool walls_evolve = scheme.wall_density_evolves();
   sort_by_cell(P, cells, skip_, order_);
   scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
@@ -68,7 +69,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     const double eps = -R.drho[a] / P.rho[a] * dt;
     const double rho = rho0_[a] * (2.0 - eps) / (2.0 + eps);
     if (P.kind[a] == Kind::wall) {
-      if (cfg_.wall != WallType::mdbc) P.rho[a] = wall_rho(rho);  // mDBC: set from the ghosts (prepare_walls)
+      if (walls_evolve) P.rho[a] = wall_rho(rho);
       if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
       continue;
     }

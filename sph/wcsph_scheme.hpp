@@ -25,6 +25,7 @@ class WcsphScheme final : public Scheme {
         h_(cfg.h), eta2_(0.01 * cfg.h * cfg.h), r2_max_(k.support() * k.support()), g_(cfg.g), desc_(std::move(desc)) {}
 
   double support() const override { return kernel_.support(); }
+  bool wall_density_evolves() const override { return Wall::wall_density_evolves; }
   const char* description() const override { return desc_.c_str(); }
 
   const std::vector<double>* eddy_viscosity() const override {
