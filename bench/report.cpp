@@ -366,7 +366,8 @@ int report(const ReportOptions& o) {
     if (!o.quick) {
       variants.push_back({"diff_c10", {"sph.density=\"fourtakas2019\"", "fluid.c0_coefficient=10.0"}});
       // the other boundary treatments: mDBC (with the density diffusion it needs) and
-      // Monaghan-Kos repulsive walls (README: not yet usable)
+      // Monaghan-Kos repulsive walls (their strength set by the depth they hold: README,
+      // "Repulsive walls")
       variants.push_back({"mdbc", {"sph.density=\"fourtakas2019\"", "boundary.type=\"mdbc\""}});
       variants.push_back({"repulsive", {"boundary.type=\"repulsive\""}});
     }

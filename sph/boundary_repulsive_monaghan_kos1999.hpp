@@ -2,24 +2,49 @@
 // Repulsive boundary particles (Monaghan & Kos 1999, J. Waterway Port Coastal Ocean Eng.
 // 125(3)): one line of wall particles at spacing Δb, each pushing fluid particles along
 // its normal n_b with
-//   f_a = n_b R(ψ) P(ξ),  R(ψ) = A q^(-1/2) (1 - q), q = ψ / 2h < 1, A = 0.01 c_a^2 / h,
+//   f_a = n_b A R̂(q) P(ξ),  R̂(q) = q^(-1/2) (1 - q), q = ψ / 2h < 1,
 //   P(ξ) = (1 + cos(π ξ / Δb)) / 2 for |ξ| < Δb,
 // ψ the normal and ξ the tangential distance from b. The P(ξ) of neighbouring wall
 // particles sums to one along a straight wall, which removes the spacing ripple of the
 // original Lennard-Jones-like force. Walls take no part in continuity or pressure.
 //
-// As in SPHysics (Gómez-Gesteira et al. 2012, Comput. Geosci. 48), the force is scaled by
-// ε = ε(z) + ε(u⊥): ε(z) grows from 0.02 at the free surface to 1 at the reference depth
-// d0 so that the wall pushes back about as hard as the hydrostatic pressure it replaces
-// (here measured by the particle's pressure, ε(z) = 0.02 + P_a/(rho0 g d0), capped at 1,
-// which also serves flows with no still-water level); ε(u⊥) = min(1, 20|u⊥|/c0) for a
-// particle approaching the wall, 0 otherwise.
+// The strength A. Monaghan & Kos take A = 0.01 c_a^2 / h, which ties the wall's support of
+// still water to the artificial sound speed: with c0 = 20 √(gH) it pushes the bed row of a
+// resting column 6.3 times harder than the pressure it stands in for, and the column
+// springs off the bed (README, "Repulsive walls"). Here the part at rest is set by that
+// pressure:
+//   A = κ g d0 / R̂(q0) + ε(u⊥) 0.01 c_a^2 / h,
+// q0 = dx/4h (a lattice row at ψ = dx/2), d0 the reference depth (the c0 depth), and
+// κ = 2 Σ_b V_b ∂W_ab/∂z_a over the lattice rows that the wall cuts off from that row
+// (kappa_for): the support those rows would give at a pressure P per unit P/ρ. So the bed
+// row of still water d0 deep is in equilibrium at its lattice position. A is a constant of
+// ψ alone there, so the force is conservative; scaling it with the particle's pressure
+// (SPHysics' ε(z), Gómez-Gesteira et al. 2012) or with its height feeds back (a particle
+// leaving its neighbours for the wall expands, loses pressure and is pushed less) or puts
+// a curl into the force along a side wall, and still water then gains energy (measured,
+// README). The moving part is SPHysics': ε(u⊥) = min(1, 20 |u⊥|/c0) for a particle
+// approaching the wall, 0 otherwise, with MK's A; it takes energy and gives none back.
 #include <cmath>
 #include <numbers>
 
 #include "sph/pair.hpp"
 
 namespace surfsph::sph {
+
+// 2 Σ_b V_b ∂W_ab/∂z_a over the lattice rows z_b = -dx/2, -3dx/2, ... seen from a particle
+// at z_a = dx/2 (spacing dx, V_b = dx²), 1/m: the fluid's support per unit P/ρ that a wall
+// line at z = 0 takes away from the row next to it.
+template <class Kernel>
+double kappa_for(const Kernel& k, double dx) {
+  const int n = static_cast<int>(std::ceil(k.support() / dx)) + 1;
+  double s = 0;
+  for (int j = 0; j <= n; ++j)
+    for (int i = -n; i <= n; ++i) {
+      const double rx = -i * dx, rz = (j + 1) * dx, r = std::hypot(rx, rz);  // r_ab, b below a
+      if (r < k.support()) s -= dx * dx * rz * k.grad_factor(r);
+    }
+  return 2.0 * s;
+}
 
 struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr const char* name = "repulsive";
@@ -28,9 +53,15 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr bool walls_in_shepard = false;
   static constexpr bool walls_have_pressure = false;
   static constexpr bool walls_as_fluid = false;  // fluid_side below, not the fluid's terms
-  double h, spacing;   // Δb
-  double inv_p_ref;    // 1 / (rho0 g d0)
+  double h, spacing;  // Δb
+  double a_rest;      // κ g d0 / R̂(q0), m/s²
   double inv_c0;
+
+  static double R_hat(double q) { return (1.0 - q) / std::sqrt(q); }
+
+  // kappa: kappa_for(the kernel, dx); g d0: the reference depth's hydrostatic pressure per ρ
+  BoundaryRepulsiveMonaghanKos1999(double h_, double spacing_, double dx, double kappa, double g_d0, double c0)
+      : h(h_), spacing(spacing_), a_rest(kappa * g_d0 / R_hat(dx / (4.0 * h_))), inv_c0(1.0 / c0) {}
 
   template <class Viscosity>
   void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
@@ -41,11 +72,10 @@ struct BoundaryRepulsiveMonaghanKos1999 {
     if (xi >= spacing) return;
     const double qq = psi / (2.0 * h);
     if (qq >= 1.0) return;
-    const double A = 0.01 * s.cs * s.cs / h;
-    const double eps_z = std::min(1.0, 0.02 + std::max(0.0, s.p) * inv_p_ref);
     const double u_perp = s.u * nx + s.w * nz;  // walls are at rest
     const double eps_u = u_perp < 0.0 ? std::min(1.0, 20.0 * -u_perp * inv_c0) : 0.0;
-    const double f = (eps_z + eps_u) * A / std::sqrt(qq) * (1.0 - qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+    const double A = a_rest + eps_u * 0.01 * s.cs * s.cs / h;
+    const double f = A * R_hat(qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
     acc.ax += f * nx;
     acc.az += f * nz;
   }

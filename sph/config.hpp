@@ -27,7 +27,7 @@ struct SolverConfig {
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off
   double wall_spacing = 0.005;  // Δb of repulsive walls
-  double depth = 0.3;           // reference depth d0 (the c0 depth): scales repulsive walls
+  double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold
   double cfl = 0.2;
   double fixed_dt = 0.0;     // > 0: fixed step
 };

@@ -9,8 +9,10 @@ namespace surfsph::sph {
 std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (!(c.h > 0)) throw std::invalid_argument("make_scheme: h must be positive");
   switch (c.wall) {
-    case WallType::repulsive:
-      return make_scheme_with(c, BoundaryRepulsiveMonaghanKos1999{c.h, c.wall_spacing, c.g > 0 ? 1.0 / (c.rho0 * c.g * c.depth) : 0.0, 1.0 / c.c0});
+    case WallType::repulsive: {
+      const double kappa = c.kernel == KernelType::cubic ? kappa_for(CubicSpline(c.h), c.dx) : kappa_for(Wendland(c.h), c.dx);
+      return make_scheme_with(c, BoundaryRepulsiveMonaghanKos1999(c.h, c.wall_spacing, c.dx, kappa, c.g * c.depth, c.c0));
+    }
     case WallType::mdbc:
       return make_scheme_with(c, BoundaryMdbcEnglish2021{c.rho0});
     case WallType::dynamic:

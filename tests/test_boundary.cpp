@@ -1,5 +1,6 @@
 // Boundary treatments: mDBC's wall densities against a linear density field they must
-// reproduce exactly, still water on mDBC walls, and the gap after the dam break's impact.
+// reproduce exactly, still water on mDBC walls, and the gap after the dam break's impact;
+// repulsive walls holding still water where it starts, and their dam-break front.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,4 +155,61 @@ TEST(Mdbc, NoGapBetweenWaterAndWallAfterTheDamBreakImpact) {
   EXPECT_GT(bed_dyn, 1.2);
   EXPECT_LT(wall_mdbc, 0.7);
   EXPECT_LT(bed_mdbc, 0.7);
+}
+
+// Repulsive walls hold still water where it starts: the bed row of a hydrostatic column as
+// deep as the reference depth, at dx/2 above the wall line, feels no net force at t = 0,
+// whatever the sound speed (Monaghan & Kos's A = 0.01 c^2/h pushed it up at 143 g with
+// c0 = 20 sqrt(g d), 36 g with 10 sqrt(g d): sph/boundary_repulsive_monaghan_kos1999.hpp).
+// What is left is the water's compressibility, which κ (from a lattice of volume dx^2 at
+// one pressure) leaves out: at c0 = 10 sqrt(g d) the density rises 1 % over the depth, and
+// the same lattice sum done by hand with the Tait densities gives 0.18 g (0.00 g at 20).
+TEST(Repulsive, BedRowOfStillWaterStartsInEquilibrium) {
+  for (const auto& [c0_coefficient, limit] : {std::pair{10.0, 0.25}, std::pair{20.0, 0.05}}) {
+    cases::CaseConfig c = tank_case("repulsive_rest", "repulsive", 0.3);
+    c.solver.c0 = c0_coefficient * std::sqrt(c.solver.g * 0.3);
+    ASSERT_DOUBLE_EQ(c.solver.depth, 0.3);
+    cases::Scene scene = cases::build_scene(c);
+    sph::Particles& P = scene.particles;
+    auto scheme = sph::make_scheme(c.solver);
+    grid::CellList cells(scene.box, 0.5 * scheme->support() * 1.05, 2);
+    std::vector<std::uint8_t> skip;
+    std::vector<int> order;
+    sph::sort_by_cell(P, cells, skip, order);
+    sph::Rates R;
+    R.resize(P.size());
+    scheme->evaluate(P, cells, R);
+    const double dx = c.solver.dx, g = c.solver.g;
+    int n = 0;
+    double worst = 0;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.kind[a] != sph::Kind::fluid || P.z[a] > dx || P.x[a] < 3 * dx || P.x[a] > 0.6 - 3 * dx) continue;
+      worst = std::max(worst, std::abs(R.az[a]));
+      ++n;
+    }
+    std::printf("  c0 = %.0f sqrt(g d): bed row's largest |a_z| %.3f g\n", c0_coefficient, worst / g);
+    EXPECT_GE(n, 50);
+    EXPECT_LT(worst, limit * g);
+  }
+}
+
+// The dam break on repulsive walls (10 mm, the case's c0 = 20 sqrt(gH), to T = 2.57): the
+// front against Lobovsky et al.'s within what dynamic walls give (DamBreak.LobovskyFrontAt-
+// TenMillimetres: 0.075 +- 0.02); with MK's c0-scaled strength the column sprang off the bed
+// and the front was 0.32 off (and the energy rose 21 %; the walls' spring energy is not in
+// the total, so it is printed, not asserted).
+TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
+  cases::CaseConfig c = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
+  c.solver.wall = sph::WallType::repulsive;
+  c.t_end = 0.45;
+  c.output.particles = false;
+  c.coupling.grid.enabled = false;
+  app::CaseRun run(c, {.threads = 2, .progress = false});
+  const app::RunResult r = run.run();
+  const analysis::Misfit m = surfsph::testing::lobovsky_front(c, r.front).misfit;
+  std::printf("  repulsive walls: front RMS %.4f, energy drift %.4f\n", m.rms, r.energy_drift);
+  EXPECT_GT(m.points, 100u);
+  EXPECT_LT(m.rms, 0.075);
+  EXPECT_EQ(r.lost, 0u);
+  EXPECT_EQ(r.outside_tank_max, 0u);
 }

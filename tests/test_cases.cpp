@@ -74,11 +74,7 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   c.t_end = 0.45;  // T = 2.57: the compared points end at T = 2.5 (the case goes on to the impact)
   app::CaseRun run(c, {.threads = 2, .progress = false});
   const app::RunResult r = run.run();
-  const auto& blk = c.geometry.fluid.front();
-  const double H = blk.z1 - blk.z0, L = blk.x1, g = c.solver.g;
-  const analysis::Series sim = analysis::rescaled(r.front, std::sqrt(g / H), L, H);
-  const analysis::Series exp = analysis::read_csv_series(surfsph::testing::shared_data("lobovsky2014_front_ETSIN_H0.300.csv"));
-  const analysis::Misfit m = analysis::rms_misfit(exp, sim, 2.5);
+  const auto [sim, exp, m] = surfsph::testing::lobovsky_front(c, r.front);
   EXPECT_GT(m.points, 100u);
   EXPECT_NEAR(m.rms, 0.075, 0.02);
   // the surge is physical: it moves ahead of the gate at about the shallow-water speed

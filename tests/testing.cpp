@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -42,5 +43,14 @@ ProgramResult run_surfsph(const std::string& args, const std::string& prefix) {
 }
 
 cases::CaseConfig load_project_case(const std::string& file) { return cases::load_case(source_path("cases/" + file)); }
+
+FrontComparison lobovsky_front(const cases::CaseConfig& c, const analysis::Series& front) {
+  const auto& blk = c.geometry.fluid.front();
+  const double H = blk.z1 - blk.z0, L = blk.x1, g = c.solver.g;
+  FrontComparison f{analysis::rescaled(front, std::sqrt(g / H), L, H),
+                    analysis::read_csv_series(shared_data("lobovsky2014_front_ETSIN_H0.300.csv")), {}};
+  f.misfit = analysis::rms_misfit(f.exp, f.sim, 2.5);
+  return f;
+}
 
 }  // namespace surfsph::testing

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "analysis/series.hpp"
 #include "cases/case_config.hpp"
 
 namespace surfsph::testing {
@@ -25,5 +26,13 @@ struct ProgramResult {
 ProgramResult run_surfsph(const std::string& args, const std::string& prefix = "");
 // Loads a case file from cases/, with some "[table] key = value" lines replaced.
 cases::CaseConfig load_project_case(const std::string& file);
+// A dam-break run's surge front (x_front against t, from a case of the column's shape:
+// cases/dambreak_lobovsky.toml) against Lobovsky et al.'s measured one, as X = (x - L)/H
+// against T = t sqrt(g/H); `misfit` over the measured points with T <= 2.5.
+struct FrontComparison {
+  analysis::Series sim, exp;
+  analysis::Misfit misfit;
+};
+FrontComparison lobovsky_front(const cases::CaseConfig& c, const analysis::Series& front);
 
 }  // namespace surfsph::testing
