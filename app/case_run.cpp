@@ -359,7 +359,10 @@ void CaseRun::record_front() {
 
 void CaseRun::record_probes() {
   const sph::SolverConfig& s = cfg_.solver;
-  const std::vector<double> p = coupling::probe_pressures(cfg_.probes.probes, sim_->particles(), sim_->eos(), s.kernel, s.h);
+  // on repulsive walls, what the wall carries (coupling/pressure_probes.hpp)
+  const std::vector<double> p = s.wall == sph::WallType::repulsive
+                                    ? coupling::probe_wall_loads(cfg_.probes.probes, sim_->particles(), sim_->eos(), s)
+                                    : coupling::probe_pressures(cfg_.probes.probes, sim_->particles(), sim_->eos(), s.kernel, s.h);
   std::vector<double>& rows = progress_.probe_rows;
   rows.push_back(sim_->time());
   rows.insert(rows.end(), p.begin(), p.end());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sph/boundary_repulsive_monaghan_kos1999.hpp"
 #include "sph/kernels.hpp"
 
 namespace surfsph::coupling {
@@ -27,7 +28,52 @@ std::vector<double> averages(const std::vector<ProbeSpec>& probes, const sph::Pa
   return pW;
 }
 
+template <class Kernel>
+std::vector<double> wall_loads(const std::vector<ProbeSpec>& probes, const sph::Particles& P, const sph::TaitEos& eos,
+                               const sph::SolverConfig& c, const Kernel& K) {
+  const sph::BoundaryRepulsiveMonaghanKos1999 walls = sph::repulsive_walls(c);
+  const double reach = K.support();  // 2h: the push's and the average's
+  std::vector<double> out(probes.size(), 0.0);
+  std::vector<std::size_t> faces, fluid;
+  for (std::size_t s = 0; s < probes.size(); ++s) {
+    const double xs = probes[s].x, zs = probes[s].z;
+    auto d2 = [&](std::size_t a) { return (P.x[a] - xs) * (P.x[a] - xs) + (P.z[a] - zs) * (P.z[a] - zs); };
+    std::size_t nearest = P.size();
+    faces.clear();
+    fluid.clear();
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.kind[a] == sph::Kind::wall) {
+        if (nearest == P.size() || d2(a) < d2(nearest)) nearest = a;
+        if (d2(a) < reach * reach) faces.push_back(a);
+      } else if (P.kind[a] == sph::Kind::fluid && d2(a) < 4.0 * reach * reach) {
+        fluid.push_back(a);
+      }
+    }
+    if (nearest == P.size()) continue;
+    double LW = 0, W = 0;
+    for (std::size_t b : faces) {
+      if (P.nx[b] * P.nx[nearest] + P.nz[b] * P.nz[nearest] < 0.99) continue;  // another wall's
+      double load = 0;
+      for (std::size_t a : fluid) {
+        const sph::Self self{static_cast<int>(a), P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], 0.0, 0.0, eos.sound_speed(P.rho[a]), 1.0 / P.rho[a]};
+        load += P.m[a] * walls.push(self, P.x[a] - P.x[b], P.z[a] - P.z[b], P.nx[b], P.nz[b]);
+      }
+      const double w = K.W(std::sqrt(d2(b)));
+      LW += w * load / c.wall_spacing;
+      W += w;
+    }
+    out[s] = W > 0 ? LW / W : 0.0;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<double> probe_wall_loads(const std::vector<ProbeSpec>& probes, const sph::Particles& P, const sph::TaitEos& eos,
+                                     const sph::SolverConfig& c) {
+  if (c.kernel == sph::KernelType::cubic) return wall_loads(probes, P, eos, c, sph::CubicSpline(c.h));
+  return wall_loads(probes, P, eos, c, sph::Wendland(c.h));
+}
 
 std::vector<double> probe_pressures(const std::vector<ProbeSpec>& probes, const sph::Particles& P, const sph::TaitEos& eos,
                                     sph::KernelType kernel, double h) {

@@ -42,4 +42,16 @@ struct ProbesConfig {
 std::vector<double> probe_pressures(const std::vector<ProbeSpec>& probes, const sph::Particles& P, const sph::TaitEos& eos,
                                     sph::KernelType kernel, double h);
 
+// On repulsive walls (sph/boundary_repulsive_monaghan_kos1999.hpp) the fluid beside a wall
+// is not at the wall's load: the wall pushes the second row of particles too, so it carries
+// part of the load past the first, and still water beside a side wall reads 0.69-0.75 of
+// rho0 g (depth) by the average above (README, "Impact pressure"). There a probe reads what
+// the wall carries, as a transducer's face does: the load of each wall particle b,
+//   L_b = sum_a m_a f_ab / Δb  (f_ab its push on fluid particle a, Δb the wall spacing),
+// averaged along the wall as p_s = sum_b W(|x_s - x_b|) L_b / sum_b W(|x_s - x_b|) over the
+// wall particles within 2h of the probe that face the same way as the one nearest to it (so
+// that a probe near a corner does not mix in the other wall's load).
+std::vector<double> probe_wall_loads(const std::vector<ProbeSpec>& probes, const sph::Particles& P, const sph::TaitEos& eos,
+                                     const sph::SolverConfig& c);
+
 }  // namespace surfsph::coupling

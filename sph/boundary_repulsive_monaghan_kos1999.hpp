@@ -27,6 +27,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sph/config.hpp"
+#include "sph/kernels.hpp"
 #include "sph/pair.hpp"
 
 namespace surfsph::sph {
@@ -63,23 +65,35 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   BoundaryRepulsiveMonaghanKos1999(double h_, double spacing_, double dx, double kappa, double g_d0, double c0)
       : h(h_), spacing(spacing_), a_rest(kappa * g_d0 / R_hat(dx / (4.0 * h_))), inv_c0(1.0 / c0) {}
 
-  template <class Viscosity>
-  void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
-    const double nx = P.nx[q.b], nz = P.nz[q.b];
-    const double psi = q.rx * nx + q.rz * nz;
-    if (psi <= 0.0) return;
-    const double xi = std::abs(-q.rx * nz + q.rz * nx);
-    if (xi >= spacing) return;
+  // The push on fluid particle s along the wall normal (nx, nz) of a wall particle at r_s - (rx, rz),
+  // m/s²; 0 outside its reach. Also what the wall carries: m_s times this, against n.
+  double push(const Self& s, double rx, double rz, double nx, double nz) const {
+    const double psi = rx * nx + rz * nz;
+    if (psi <= 0.0) return 0.0;
+    const double xi = std::abs(-rx * nz + rz * nx);
+    if (xi >= spacing) return 0.0;
     const double qq = psi / (2.0 * h);
-    if (qq >= 1.0) return;
+    if (qq >= 1.0) return 0.0;
     const double u_perp = s.u * nx + s.w * nz;  // walls are at rest
     const double eps_u = u_perp < 0.0 ? std::min(1.0, 20.0 * -u_perp * inv_c0) : 0.0;
     const double A = a_rest + eps_u * 0.01 * s.cs * s.cs / h;
-    const double f = A * R_hat(qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+    return A * R_hat(qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+  }
+
+  template <class Viscosity>
+  void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
+    const double nx = P.nx[q.b], nz = P.nz[q.b];
+    const double f = push(s, q.rx, q.rz, nx, nz);
     acc.ax += f * nx;
     acc.az += f * nz;
   }
   void wall_side(const ParticleView&, const Self&, const Pair&, Acc&) const {}
 };
+
+// The walls of a run (make_scheme's, and the pressure probes' on repulsive walls).
+inline BoundaryRepulsiveMonaghanKos1999 repulsive_walls(const SolverConfig& c) {
+  const double kappa = c.kernel == KernelType::cubic ? kappa_for(CubicSpline(c.h), c.dx) : kappa_for(Wendland(c.h), c.dx);
+  return BoundaryRepulsiveMonaghanKos1999(c.h, c.wall_spacing, c.dx, kappa, c.g * c.depth, c.c0);
+}
 
 }  // namespace surfsph::sph

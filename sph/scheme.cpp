@@ -9,10 +9,8 @@ namespace surfsph::sph {
 std::unique_ptr<Scheme> make_scheme(const SolverConfig& c) {
   if (!(c.h > 0)) throw std::invalid_argument("make_scheme: h must be positive");
   switch (c.wall) {
-    case WallType::repulsive: {
-      const double kappa = c.kernel == KernelType::cubic ? kappa_for(CubicSpline(c.h), c.dx) : kappa_for(Wendland(c.h), c.dx);
-      return make_scheme_with(c, BoundaryRepulsiveMonaghanKos1999(c.h, c.wall_spacing, c.dx, kappa, c.g * c.depth, c.c0));
-    }
+    case WallType::repulsive:
+      return make_scheme_with(c, repulsive_walls(c));
     case WallType::mdbc:
       return make_scheme_with(c, BoundaryMdbcEnglish2021{c.rho0});
     case WallType::dynamic:

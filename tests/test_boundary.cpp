@@ -11,6 +11,7 @@
 
 #include "app/case_run.hpp"
 #include "cases/geometry.hpp"
+#include "coupling/pressure_probes.hpp"
 #include "sph/eos_tait.hpp"
 #include "sph/scheme.hpp"
 #include "sph/simulation.hpp"
@@ -212,4 +213,45 @@ TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
   EXPECT_LT(m.rms, 0.075);
   EXPECT_EQ(r.lost, 0u);
   EXPECT_EQ(r.outside_tank_max, 0u);
+}
+
+// A probe on a repulsive wall reads what the wall carries (coupling/pressure_probes.hpp):
+// still water 0.3 m deep, after 2 s of settling, side-wall probes in the lower half (z = 5,
+// 10 and 15 cm) read rho0 g (d - z) within 5 % over 0.3 s (2, 4, 5 %). The fluid-pressure
+// average that a probe on dynamic walls reads is 13-22 % low there (the push holds the
+// second row too), and further off than the load at each of them: it is why the load is the
+// probe's reading on these walls.
+// Nearer the surface (z = 20, 25 cm: printed) the push, which does not fall with depth,
+// holds the water off the wall and the load reads high.
+TEST(Repulsive, ProbesReadTheWallsLoadInStillWater) {
+  const double d = 0.3;
+  const std::string toml =
+      "[geometry]\ntank_length = 0.6\ntank_height = 0.5\n[[geometry.fluid]]\nx = [0.0, 0.6]\nz = [0.0, 0.3]\n"
+      "[fluid]\nc0_coefficient = 10.0\n[sph]\ndx = 0.01\nkernel = \"wendland\"\ndensity = \"fourtakas2019\"\n"
+      "[boundary]\ntype = \"repulsive\"\n[time]\nsettle = 2.0\nsettle_damping_time = 0.5\nt_end = 0.3\n"
+      "[probes]\ninterval = 0.01\npoints = [{name = \"S1\", x = 0.6, z = 0.05}, {name = \"S2\", x = 0.6, z = 0.1}, "
+      "{name = \"S3\", x = 0.6, z = 0.15}, {name = \"S4\", x = 0.6, z = 0.2}, {name = \"S5\", x = 0.6, z = 0.25}]\n";
+  cases::CaseConfig c = cases::load_case(surfsph::testing::write_case("repulsive_probes", toml));
+  c.output.particles = false;
+  c.coupling.grid.enabled = false;
+  app::CaseRun run(c, {.threads = 2, .progress = false});
+  const app::RunResult r = run.run();
+  ASSERT_EQ(r.pressure.size(), 5u);
+  const double rho0 = c.solver.rho0, g = c.solver.g;
+  const std::vector<double> fluid_avg =
+      coupling::probe_pressures(c.probes.probes, run.simulation().particles(), run.simulation().eos(), c.solver.kernel, c.solver.h);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const analysis::Series& s = r.pressure[k];
+    ASSERT_GE(s.size(), 25u);
+    double mean = 0;
+    for (double p : s.y) mean += p;
+    mean /= s.size();
+    const double p_ref = rho0 * g * (d - c.probes.probes[k].z);
+    std::printf("  %s: wall load %.3f, fluid average %.3f of rho0 g (d - z)\n", c.probes.probes[k].name.c_str(), mean / p_ref,
+                fluid_avg[k] / p_ref);
+    if (c.probes.probes[k].z > 0.5 * d) continue;
+    EXPECT_NEAR(mean / p_ref, 1.0, 0.05) << c.probes.probes[k].name;
+    EXPECT_LT(std::abs(mean / p_ref - 1.0), std::abs(fluid_avg[k] / p_ref - 1.0)) << c.probes.probes[k].name;
+  }
+  EXPECT_EQ(r.lost, 0u);
 }
