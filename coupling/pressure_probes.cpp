@@ -33,32 +33,41 @@ std::vector<double> wall_loads(const std::vector<ProbeSpec>& probes, const sph::
                                const sph::SolverConfig& c, const Kernel& K) {
   const sph::BoundaryRepulsiveMonaghanKos1999 walls = sph::repulsive_walls(c);
   const double reach = K.support();  // 2h: the push's and the average's
-  std::vector<double> out(probes.size(), 0.0);
-  std::vector<std::size_t> faces, fluid;
-  for (std::size_t s = 0; s < probes.size(); ++s) {
-    const double xs = probes[s].x, zs = probes[s].z;
-    auto d2 = [&](std::size_t a) { return (P.x[a] - xs) * (P.x[a] - xs) + (P.z[a] - zs) * (P.z[a] - zs); };
-    std::size_t nearest = P.size();
-    faces.clear();
-    fluid.clear();
-    for (std::size_t a = 0; a < P.size(); ++a) {
-      if (P.kind[a] == sph::Kind::wall) {
-        if (nearest == P.size() || d2(a) < d2(nearest)) nearest = a;
-        if (d2(a) < reach * reach) faces.push_back(a);
-      } else if (P.kind[a] == sph::Kind::fluid && d2(a) < 4.0 * reach * reach) {
-        fluid.push_back(a);
+  const std::size_t n = probes.size(), none = P.size();
+  auto d2 = [&](std::size_t a, std::size_t s) {
+    const double dx = P.x[a] - probes[s].x, dz = P.z[a] - probes[s].z;
+    return dx * dx + dz * dz;
+  };
+  // one pass over the particles for all probes: each probe's nearest wall particle, its
+  // wall particles within 2h and the fluid within 4h (all that 2h of those can push)
+  std::vector<std::size_t> nearest(n, none);
+  std::vector<std::vector<std::size_t>> faces(n), fluid(n);
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    const sph::Kind k = P.kind[a];
+    if (k == sph::Kind::lost) continue;
+    for (std::size_t s = 0; s < n; ++s) {
+      const double r2 = d2(a, s);
+      if (k == sph::Kind::wall) {
+        if (nearest[s] == none || r2 < d2(nearest[s], s)) nearest[s] = a;
+        if (r2 < reach * reach) faces[s].push_back(a);
+      } else if (k == sph::Kind::fluid && r2 < 4.0 * reach * reach) {
+        fluid[s].push_back(a);
       }
     }
-    if (nearest == P.size()) continue;
+  }
+  std::vector<double> out(n, 0.0);
+  for (std::size_t s = 0; s < n; ++s) {
+    if (nearest[s] == none) continue;
+    const std::size_t b0 = nearest[s];
     double LW = 0, W = 0;
-    for (std::size_t b : faces) {
-      if (P.nx[b] * P.nx[nearest] + P.nz[b] * P.nz[nearest] < 0.99) continue;  // another wall's
+    for (std::size_t b : faces[s]) {
+      if (P.nx[b] * P.nx[b0] + P.nz[b] * P.nz[b0] < 0.99) continue;  // another wall's
       double load = 0;
-      for (std::size_t a : fluid) {
+      for (std::size_t a : fluid[s]) {
         const sph::Self self{static_cast<int>(a), P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], 0.0, 0.0, eos.sound_speed(P.rho[a]), 1.0 / P.rho[a]};
         load += P.m[a] * walls.push(self, P.x[a] - P.x[b], P.z[a] - P.z[b], P.nx[b], P.nz[b]);
       }
-      const double w = K.W(std::sqrt(d2(b)));
+      const double w = K.W(std::sqrt(d2(b, s)));
       LW += w * load / c.wall_spacing;
       W += w;
     }
