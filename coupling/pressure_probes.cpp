@@ -56,17 +56,19 @@ std::vector<double> wall_loads(const std::vector<ProbeSpec>& probes, const sph::
     }
   }
   std::vector<double> out(n, 0.0);
+  std::vector<sph::Self> selves;
   for (std::size_t s = 0; s < n; ++s) {
     if (nearest[s] == none) continue;
     const std::size_t b0 = nearest[s];
+    selves.clear();  // the fluid's state, once per probe rather than once per wall particle
+    for (std::size_t a : fluid[s])
+      selves.push_back({static_cast<int>(a), P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], 0.0, 0.0, eos.sound_speed(P.rho[a]), 1.0 / P.rho[a]});
     double LW = 0, W = 0;
     for (std::size_t b : faces[s]) {
       if (P.nx[b] * P.nx[b0] + P.nz[b] * P.nz[b0] < 0.99) continue;  // another wall's
       double load = 0;
-      for (std::size_t a : fluid[s]) {
-        const sph::Self self{static_cast<int>(a), P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], 0.0, 0.0, eos.sound_speed(P.rho[a]), 1.0 / P.rho[a]};
-        load += P.m[a] * walls.push(self, P.x[a] - P.x[b], P.z[a] - P.z[b], P.nx[b], P.nz[b]);
-      }
+      for (const sph::Self& self : selves)
+        load += P.m[self.a] * walls.push(self, self.x - P.x[b], self.z - P.z[b], P.nx[b], P.nz[b]);
       const double w = K.W(std::sqrt(d2(b, s)));
       LW += w * load / c.wall_spacing;
       W += w;

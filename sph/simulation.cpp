@@ -136,7 +136,7 @@ Diagnostics Simulation::diagnostics(double z_ref) const {
     const Kind k = P_.kind[a];
     if (k == Kind::lost) { ++d.lost; mass.add(P_.m[a]); continue; }
     if (k == Kind::wall) {
-      if (cfg_.wall == WallType::dynamic) d.internal += P_.m[a] * eos_.internal_energy(P_.rho[a]);
+      if (scheme_->wall_density_evolves()) d.internal += P_.m[a] * eos_.internal_energy(P_.rho[a]);
       continue;
     }
     const double m = P_.m[a], u = P_.u[a], w = P_.w[a];

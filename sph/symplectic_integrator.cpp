@@ -8,10 +8,9 @@ namespace surfsph::sph {
 double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, const PistonMotion* paddle) {
   const int n = static_cast<int>(P.size());
   const double rho0 = cfg_.rho0;
-  auto wall_rho = [&](double rho) {
-    // dynamic walls never drop below rho0, so they never pull fluid in (boundary_dynamic_crespo2007.hpp)
-    return cfg_.wall == WallType::dynamic && rho < rho0 ? rho0 : rho;
-  };
+  // walls whose density follows continuity (dynamic ones) never drop below rho0, so they
+  // never pull fluid in (boundary_dynamic_crespo2007.hpp); the others keep theirs
+  auto wall_rho = [&](double rho) { return rho < rho0 ? rho0 : rho; };
 
   const bool walls_evolve = scheme.wall_density_evolves();
   sort_by_cell(P, cells, skip_, order_);
@@ -40,7 +39,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
       P.w[a] += half * R.az[a];
       P.rho[a] += half * R.drho[a];
     } else if (P.kind[a] == Kind::wall) {
-      P.rho[a] = wall_rho(P.rho[a] + half * R.drho[a]);
+      if (walls_evolve) P.rho[a] = wall_rho(P.rho[a] + half * R.drho[a]);
       if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + half); P.u[a] = paddle->velocity(t + half); }
     }
   }
