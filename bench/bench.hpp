@@ -21,9 +21,10 @@ void print_header(const char* what);
 // source tree. Throws cases::CaseError naming both places when neither holds it.
 std::filesystem::path find_file(const std::filesystem::path& file);
 
-// Loads a case for benchmarking: no particle output; dx (and with it h) and t_end replaced
-// where the argument is > 0.
-cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end);
+// Loads a case for benchmarking, with `sets` (table.key=value, as `surfsph run --set`) applied:
+// no particle output; dx (and with it h) and t_end replaced where the argument is > 0.
+cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end,
+                                  const std::vector<std::string>& sets = {});
 
 // One run with no files and no progress line, on `threads` threads (0: OpenMP's default),
 // with the solver's own description of the scheme it assembled (to confirm the set-up).
@@ -65,6 +66,7 @@ struct DambreakOptions {
   double t_end = 0;        // <= 0: the case's t_end
   double max_evals = 1e9;  // per run: shorter simulated time where the estimate exceeds it (0: no cap)
   bool quick = false;      // t_end = 0.02 s
+  std::vector<std::string> sets;  // case keys overridden (--set)
 };
 int dambreak(const DambreakOptions& o);
 
@@ -79,6 +81,7 @@ struct StillTankOptions {
   std::string case_file = "cases/still_tank.toml";
   double dx = 0, t_end = 0;  // <= 0: the case's
   int threads = 0;
+  std::vector<std::string> sets;  // case keys overridden (--set)
 };
 int still_tank(const StillTankOptions& o);
 

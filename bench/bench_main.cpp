@@ -30,6 +30,7 @@ void add_dambreak(CLI::App& cli, bench::DambreakOptions& o) {
                  "over it runs a shorter time; 0: no budget")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   sc->add_flag("--quick", o.quick, "Simulate 0.02 s only (overrides --t-end)");
+  sc->add_option("--set", o.sets, "Override a case key: table.key=value (TOML value; repeatable), e.g. --set sph.xsph_epsilon=0.5");
 }
 
 void add_terms(CLI::App& cli, bench::TermsOptions& o) {
@@ -46,6 +47,7 @@ void add_still_tank(CLI::App& cli, bench::StillTankOptions& o) {
   sc->add_option("--dx", o.dx, "Particle spacing, m (default: the case's)")->check(CLI::PositiveNumber);
   sc->add_option("--t-end", o.t_end, "Simulated time, s (default: the case's)")->check(CLI::PositiveNumber);
   sc->add_option("--threads", o.threads, "OpenMP threads (default: OpenMP's)")->check(CLI::PositiveNumber);
+  sc->add_option("--set", o.sets, "Override a case key: table.key=value (TOML value; repeatable), e.g. --set boundary.type='\"repulsive\"'");
 }
 
 void add_coupling(CLI::App& cli, bench::CouplingOptions& o) {

@@ -71,8 +71,9 @@ std::filesystem::path find_file(const std::filesystem::path& file) {
                          std::string(SURFSPH_SOURCE_DIR) + ")");
 }
 
-cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end) {
-  cases::CaseConfig c = cases::load_case(find_file(file));
+cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end,
+                                  const std::vector<std::string>& sets) {
+  cases::CaseConfig c = cases::load_case(find_file(file), sets);
   c.output.particles = false;
   if (dx > 0) {
     c.solver.dx = dx;

@@ -99,19 +99,20 @@ void print_speedups(const std::vector<Row>& rows, const std::vector<double>& dxs
 int dambreak(const DambreakOptions& o) {
   print_header("dambreak");
   const double t_end = o.quick ? 0.02 : o.t_end;
-  const cases::CaseConfig base = load_bench_case(o.case_file, 0, t_end);
+  const cases::CaseConfig base = load_bench_case(o.case_file, 0, t_end, o.sets);
   const Column col = first_column(base);
   const Scales scales{col.height, col.length, base.solver.g};
   std::printf("# case %s (%s), t_end %.4g s, H = %.4g m, L = %.4g m; front error: RMS of X_sim - X_exp over the "
               "measured points with T <= min(2.5, T_end)\n",
               base.name.c_str(), base.file.c_str(), base.t_end, scales.H, scales.L);
+  for (const std::string& k : o.sets) std::printf("# --set %s\n", k.c_str());
   const std::optional<analysis::Series> ref = load_reference(o.reference);
   if (base.output.front_interval <= 0) std::printf("# the case records no front (front_interval = 0)\n");
   print_table_head();
 
   std::vector<Row> rows;
   for (double dx : o.dx) {
-    cases::CaseConfig c = load_bench_case(o.case_file, dx, t_end);
+    cases::CaseConfig c = load_bench_case(o.case_file, dx, t_end, o.sets);
     // one t_end per resolution: its thread counts compare like with like
     const double t_run = capped_t_end(c, o.max_evals);
     if (t_run < c.t_end)

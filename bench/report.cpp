@@ -44,6 +44,19 @@ constexpr double kNoiseWindow = 0.005;  // s
 // 1 ms running mean.
 constexpr double kTransducerWindow = 0.001;  // s
 
+// Two established SPH codes run with the case's settings (issue 2): front RMS at 10 / 7.5 /
+// 5 mm, and X(T = 1, 1.5, 2) at 10 mm. Printed beside each run at those spacings.
+struct ReferenceFront {
+  double dx, rms, X1, X15, X2;  // X: NaN where not quoted
+};
+constexpr ReferenceFront kReferenceCodes[] = {
+    {0.01, 0.075, 0.89, 1.64, 2.45}, {0.0075, 0.098, nan, nan, nan}, {0.005, 0.12, nan, nan, nan}};
+const ReferenceFront* reference_codes_at(double dx) {
+  for (const ReferenceFront& f : kReferenceCodes)
+    if (std::abs(dx - f.dx) < 1e-9) return &f;
+  return nullptr;
+}
+
 struct Row {
   std::string case_name, variant;
   double dx = 0;
@@ -152,6 +165,11 @@ void score_dambreak(Row& w, const std::optional<analysis::Series>& ref) {
   }
   for (double T : {1.0, 1.5, 2.0})
     if (T <= T_end) w.detail["X_at_T" + number(T)] = analysis::interpolate(X, T);
+  if (const ReferenceFront* f = reference_codes_at(w.dx)) {
+    nlohmann::json j = {{"front_rms", f->rms}};
+    if (std::isfinite(f->X1)) j.update({{"X_at_T1", f->X1}, {"X_at_T1.5", f->X15}, {"X_at_T2", f->X2}});
+    w.detail["reference_codes"] = j;
+  }
   // the pressure at each sensor, in units of rho g H against T
   double worst = 0;
   for (std::size_t k = 0; k < w.r.pressure.size() && k < std::size(kSensors); ++k) {
@@ -184,6 +202,13 @@ void print_dambreak_detail(const Row& w) {
   std::printf("          X(T=1, 1.5, 2) =");
   for (const char* k : {"X_at_T1", "X_at_T1.5", "X_at_T2"})
     std::printf(" %s", d.contains(k) ? number(d[k].get<double>()).c_str() : "-");
+  if (d.contains("reference_codes")) {
+    const nlohmann::json& f = d["reference_codes"];
+    std::printf("; reference codes: RMS %s", number(f["front_rms"].get<double>()).c_str());
+    if (f.contains("X_at_T1"))
+      std::printf(", X = %s %s %s", number(f["X_at_T1"].get<double>()).c_str(), number(f["X_at_T1.5"].get<double>()).c_str(),
+                  number(f["X_at_T2"].get<double>()).c_str());
+  }
   std::printf("\n");
   if (!d.contains("pressure")) return;
   for (const Sensor& s : kSensors) {
@@ -240,8 +265,8 @@ void draw(const std::filesystem::path& png, const nlohmann::json& runs) {
   struct Key {
     std::string case_name, variant, metric, label;
   };
-  // eight curves, one per colour of the palette (the c0 = 10 sqrt(gH) and repulsive rows are
-  // in results.json and the printed table)
+  // eight curves, one per colour of the palette (the XSPH, c0 = 10 sqrt(gH) and repulsive rows
+  // are in results.json and the printed table)
   const Key keys[] = {
       {"dambreak", "reference", "front_rms", "dam break: front RMS error (X), the case's scheme"},
       {"dambreak", "diffusion", "front_rms", "dam break: front RMS error (X), + density diffusion"},
@@ -358,12 +383,15 @@ int report(const ReportOptions& o) {
     std::printf("# dam break: front RMS over T <= 2.5; pressure probes P1-P4 at the downstream wall (z = 3, 15, 30, 80 mm), "
                 "kernel average at %.3g kHz, peaks over T in [%.1f, %.1f] in units of rho g H\n",
                 1e-3 / base.probes.interval, kImpactT0, kImpactT1);
-    // the case's scheme (that of the reference codes); with density diffusion; in the full
-    // report also with diffusion and half the sound speed, c0 = 10 sqrt(g H) (the first
-    // contact's spike scales with c0: README, "Impact pressure"), and with repulsive walls
+    // the case's scheme (the reference codes' settings as issue 2 lists them); with density
+    // diffusion; in the full report also with SPEC's XSPH (eps = 0.5: with it the front is
+    // the reference codes' within 0.02, README "Dam break"), with diffusion and half the sound
+    // speed, c0 = 10 sqrt(g H) (the first contact's spike scales with c0: README, "Impact
+    // pressure"), and with the other walls
     std::vector<std::pair<std::string, std::vector<std::string>>> variants{
         {"reference", {}}, {"diffusion", {"sph.density=\"fourtakas2019\""}}};
     if (!o.quick) {
+      variants.push_back({"xsph", {"sph.xsph_epsilon=0.5"}});
       variants.push_back({"diff_c10", {"sph.density=\"fourtakas2019\"", "fluid.c0_coefficient=10.0"}});
       // the other boundary treatments: mDBC (with the density diffusion it needs) and
       // Monaghan-Kos repulsive walls (their strength set by the depth they hold: README,

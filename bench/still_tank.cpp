@@ -47,10 +47,11 @@ const char* verdict(bool pass) { return pass ? "PASS" : "FAIL"; }
 
 int still_tank(const StillTankOptions& o) {
   print_header("still-tank");
-  const cases::CaseConfig c = load_bench_case(o.case_file, o.dx, o.t_end);
+  const cases::CaseConfig c = load_bench_case(o.case_file, o.dx, o.t_end, o.sets);
   const double d = first_column(c).height, rho0 = c.solver.rho0, g = c.solver.g;
   std::printf("# case %s, dx %.4g m, t_end %.4g s, depth d = %.4g m, diagnostics every %.4g s\n", c.name.c_str(),
               c.solver.dx, c.t_end, d, c.output.diagnostics_interval);
+  for (const std::string& k : o.sets) std::printf("# --set %s\n", k.c_str());
   const Run run = run_case(c, o.threads);
   const app::RunResult& r = run.result;
   const StillStats s = still_stats(r, rho0, g, d);

@@ -83,6 +83,28 @@ TEST(DamBreak, LobovskyFrontAtTenMillimetres) {
   EXPECT_EQ(r.outside_tank_max, 0u);
 }
 
+// The reference codes' figures at 10 mm (issue 2: RMS 0.075, X(T = 1, 1.5, 2) = 0.89 / 1.64 /
+// 2.45) within 0.02, with the case's settings and SPEC's XSPH (eps = 0.5, SPEC §2). Without
+// XSPH the front is 0.06-0.1 behind theirs at T = 1.5-2 whatever else is changed (README,
+// "Dam break"), so this fails when XSPH is off or moves particles by anything but the
+// smoothed velocity. Measured: RMS 0.086, X = 0.875 / 1.623 / 2.454, the same for CFL 0.18-0.22.
+TEST(DamBreak, ReferenceCodesFrontWithSpecXsphAtTenMillimetres) {
+  cases::CaseConfig c = cases::load_case(surfsph::testing::source_path("cases/dambreak_lobovsky.toml"),
+                                         {"sph.xsph_epsilon=0.5", "time.t_end=0.45", "output.particles=false",
+                                          "probes.interval=0.01", "grid.vti_interval=0.45"});  // the front only
+  app::CaseRun run(c, {.threads = 2, .progress = false});
+  const app::RunResult r = run.run();
+  const auto [sim, exp, m] = surfsph::testing::lobovsky_front(c, r.front);
+  EXPECT_GT(m.points, 100u);
+  EXPECT_NEAR(m.rms, 0.075, 0.02);
+  EXPECT_NEAR(analysis::interpolate(sim, 1.0), 0.89, 0.02);
+  EXPECT_NEAR(analysis::interpolate(sim, 1.5), 1.64, 0.02);
+  EXPECT_NEAR(analysis::interpolate(sim, 2.0), 2.45, 0.02);
+  std::printf("  RMS %.4f, X(T = 1, 1.5, 2) = %.3f / %.3f / %.3f\n", m.rms, analysis::interpolate(sim, 1.0),
+              analysis::interpolate(sim, 1.5), analysis::interpolate(sim, 2.0));
+  EXPECT_EQ(r.lost, 0u);
+}
+
 // The SF05 flume, short and coarse: dx = 20 mm, the ramp over one period, five periods. G1's
 // zero-upcrossing height over the complete waves after the ramp and the travel time (from t = 2T)
 // against the target H = 0.105 m within 10 %: at 20 mm the wave is 5 particles high, and the
