@@ -80,6 +80,22 @@ struct BoundaryRepulsiveMonaghanKos1999 {
     return A * R_hat(qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
   }
 
+  // The potential of the resting push per unit fluid mass, m²/s²: a_rest P(ξ) ∫_ψ^2h R̂(s/2h) ds
+  //   = a_rest P(ξ) 2h (4/3 - 2 √q + 2/3 q^(3/2)).
+  // Along a straight wall the P(ξ) of the wall particles sum to one, so the sum of this over
+  // them is a function of ψ alone whose gradient is the resting push. The approach term
+  // only takes energy (it pushes against a particle's approach), so it has none.
+  double potential(double rx, double rz, double nx, double nz) const {
+    const double psi = rx * nx + rz * nz;
+    if (psi <= 0.0) return 0.0;
+    const double xi = std::abs(-rx * nz + rz * nx);
+    if (xi >= spacing) return 0.0;
+    const double qq = psi / (2.0 * h);
+    if (qq >= 1.0) return 0.0;
+    const double sq = std::sqrt(qq);
+    return a_rest * 2.0 * h * (4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * qq * sq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+  }
+
   template <class Viscosity>
   void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
     const double nx = P.nx[q.b], nz = P.nz[q.b];

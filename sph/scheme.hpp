@@ -30,6 +30,10 @@ class Scheme {
   // Whether wall particles' densities follow continuity (dynamic walls); otherwise the
   // integrator leaves them as they are (repulsive: rho0; mDBC: set by prepare_walls).
   virtual bool wall_density_evolves() const = 0;
+  // Whether the walls store energy of their own (repulsive walls: the potential of their
+  // resting push), and that energy, J/m: Σ over fluid-wall pairs within reach (0 otherwise).
+  virtual bool walls_store_energy() const { return false; }
+  virtual double wall_energy(const Particles&, const grid::CellList&) const { return 0.0; }
   // The SPS eddy viscosity nu_t of each particle at the last force evaluation (m^2/s), or
   // nullptr when the scheme has no SPS closure.
   virtual const std::vector<double>* eddy_viscosity() const { return nullptr; }

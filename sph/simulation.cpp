@@ -129,7 +129,7 @@ struct CompensatedSum {
 };
 }  // namespace
 
-Diagnostics Simulation::diagnostics(double z_ref) const {
+Diagnostics Simulation::diagnostics(double z_ref) {
   Diagnostics d;
   CompensatedSum mass;
   for (std::size_t a = 0; a < P_.size(); ++a) {
@@ -150,6 +150,7 @@ Diagnostics Simulation::diagnostics(double z_ref) const {
     d.u_max = std::max(d.u_max, std::sqrt(u * u + w * w));
   }
   d.mass = mass.value();
+  if (scheme_->walls_store_energy()) d.internal += scheme_->wall_energy(P_, current_cells());
   return d;
 }
 

@@ -16,7 +16,8 @@ namespace surfsph::sph {
 
 struct Diagnostics {
   double mass = 0;                  // fluid mass, lost particles included
-  double kinetic = 0, potential = 0, internal = 0;  // fluid (internal includes dynamic walls)
+  double kinetic = 0, potential = 0, internal = 0;  // fluid; internal includes dynamic walls' EOS energy
+                                                    // and repulsive walls' spring energy
   double total() const { return kinetic + potential + internal; }
   double px = 0, pz = 0;            // fluid linear momentum
   double u_max = 0;                 // largest fluid particle speed
@@ -78,7 +79,8 @@ class Simulation {
   void vorticity(std::vector<double>& omega);
 
   // Energies with the potential measured from z_ref.
-  Diagnostics diagnostics(double z_ref = 0.0) const;
+  // Not const: walls that store energy (repulsive) need the current cell list.
+  Diagnostics diagnostics(double z_ref = 0.0);
 
  private:
   void check_particles();

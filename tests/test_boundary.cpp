@@ -6,12 +6,14 @@
 #include <cmath>
 
 #include <algorithm>
+#include <limits>
 #include <cstdio>
 #include <utility>
 
 #include "app/case_run.hpp"
 #include "cases/geometry.hpp"
 #include "coupling/pressure_probes.hpp"
+#include "sph/boundary_repulsive_monaghan_kos1999.hpp"
 #include "sph/eos_tait.hpp"
 #include "sph/scheme.hpp"
 #include "sph/simulation.hpp"
@@ -194,11 +196,51 @@ TEST(Repulsive, BedRowOfStillWaterStartsInEquilibrium) {
   }
 }
 
+// The walls' spring energy (counted in the energy total) is the potential of their resting
+// push: beside a straight line of wall particles, at rest (no approach term), minus its
+// gradient along the normal is the push summed over the line, and along the wall it is zero
+// (the P(xi) sum to one); it vanishes at the push's reach 2h and grows towards the wall.
+TEST(Repulsive, SpringEnergyIsThePotentialOfTheRestingPush) {
+  const cases::CaseConfig c = tank_case("repulsive_potential", "repulsive", 0.3);
+  const sph::BoundaryRepulsiveMonaghanKos1999 walls = sph::repulsive_walls(c.solver);
+  const double db = c.solver.wall_spacing, h = c.solver.h;
+  auto sums = [&](double x, double z) {  // potential and normal push of the line z = 0, x_b = k db
+    double phi = 0, push = 0;
+    const sph::Self s{0, x, z, 0.0, 0.0, c.solver.rho0, 0.0, 0.0, c.solver.c0, 1.0 / c.solver.rho0};
+    for (int k = -200; k <= 200; ++k) {
+      phi += walls.potential(x - k * db, z, 0.0, 1.0);
+      push += walls.push(s, x - k * db, z, 0.0, 1.0);
+    }
+    return std::pair{phi, push};
+  };
+  const double d = 1e-6 * h;
+  double last = std::numeric_limits<double>::infinity();
+  for (double q : {0.05, 0.1, 0.2, 0.25, 0.4, 0.6, 0.8, 0.95}) {
+    const double z = 2 * h * q;
+    for (double x : {0.0, 0.3 * db, 0.5 * db}) {
+      const auto [phi, push] = sums(x, z);
+      const double dphi_dz = (sums(x, z + d).first - sums(x, z - d).first) / (2 * d);
+      const double dphi_dx = (sums(x + d, z).first - sums(x - d, z).first) / (2 * d);
+      EXPECT_NEAR(-dphi_dz, push, 1e-6 * push) << "q " << q << " x " << x;
+      EXPECT_NEAR(dphi_dx, 0.0, 1e-6 * push) << "q " << q << " x " << x;
+      if (x == 0.0) {
+        EXPECT_LT(phi, last) << "q " << q;
+        last = phi;
+      }
+    }
+  }
+  // continuous at the reach (the integral runs to 2h): just inside it, (1 - q)^2 / 2 of scale
+  EXPECT_EQ(sums(0.3 * db, 2 * h).first, 0.0);
+  EXPECT_GT(sums(0.3 * db, 1.998 * h).first, 0.0);
+  EXPECT_LT(sums(0.3 * db, 1.998 * h).first, 1e-5 * sums(0.3 * db, 0.1 * h).first);
+}
+
 // The dam break on repulsive walls (10 mm, the case's c0 = 20 sqrt(gH), to T = 2.57): the
 // front against Lobovsky et al.'s within what dynamic walls give (DamBreak.LobovskyFrontAt-
 // TenMillimetres: 0.075 +- 0.02); with MK's c0-scaled strength the column sprang off the bed
-// and the front was 0.32 off (and the energy rose 21 %; the walls' spring energy is not in
-// the total, so it is printed, not asserted).
+// and the front was 0.32 off (and the energy rose 21 %). With the walls' spring energy in the
+// total the energy falls (measured -2.9 %: the artificial viscosity and the approach term
+// take energy, nothing gives it); without it, it read +0.7 %.
 TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
   cases::CaseConfig c = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
   c.solver.wall = sph::WallType::repulsive;
@@ -211,6 +253,8 @@ TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
   std::printf("  repulsive walls: front RMS %.4f, energy drift %.4f\n", m.rms, r.energy_drift);
   EXPECT_GT(m.points, 100u);
   EXPECT_LT(m.rms, 0.075);
+  EXPECT_LT(r.energy_drift, 0.0);
+  EXPECT_GT(r.energy_drift, -0.06);
   EXPECT_EQ(r.lost, 0u);
   EXPECT_EQ(r.outside_tank_max, 0u);
 }
