@@ -65,19 +65,30 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   BoundaryRepulsiveMonaghanKos1999(double h_, double spacing_, double dx, double kappa, double g_d0, double c0)
       : h(h_), spacing(spacing_), a_rest(kappa * g_d0 / R_hat(dx / (4.0 * h_))), inv_c0(1.0 / c0) {}
 
+  // Where a fluid particle at r_b + (rx, rz) sits in the reach of wall particle b (normal
+  // (nx, nz)): q = ψ/2h and the raised cosine P(ξ); `in` false outside it (behind the wall,
+  // beyond 2h, or |ξ| ≥ Δb).
+  struct Reach {
+    bool in = false;
+    double q = 1, P = 0;
+  };
+  Reach reach(double rx, double rz, double nx, double nz) const {
+    const double psi = rx * nx + rz * nz;
+    const double xi = std::abs(-rx * nz + rz * nx);
+    const double qq = psi / (2.0 * h);
+    if (psi <= 0.0 || xi >= spacing || qq >= 1.0) return {};
+    return {true, qq, 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing))};
+  }
+
   // The push on fluid particle s along the wall normal (nx, nz) of a wall particle at r_s - (rx, rz),
   // m/s²; 0 outside its reach. Also what the wall carries: m_s times this, against n.
   double push(const Self& s, double rx, double rz, double nx, double nz) const {
-    const double psi = rx * nx + rz * nz;
-    if (psi <= 0.0) return 0.0;
-    const double xi = std::abs(-rx * nz + rz * nx);
-    if (xi >= spacing) return 0.0;
-    const double qq = psi / (2.0 * h);
-    if (qq >= 1.0) return 0.0;
+    const Reach r = reach(rx, rz, nx, nz);
+    if (!r.in) return 0.0;
     const double u_perp = s.u * nx + s.w * nz;  // walls are at rest
     const double eps_u = u_perp < 0.0 ? std::min(1.0, 20.0 * -u_perp * inv_c0) : 0.0;
     const double A = a_rest + eps_u * 0.01 * s.cs * s.cs / h;
-    return A * R_hat(qq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+    return A * R_hat(r.q) * r.P;
   }
 
   // The potential of the resting push per unit fluid mass, m²/s²: a_rest P(ξ) ∫_ψ^2h R̂(s/2h) ds
@@ -86,14 +97,10 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   // them is a function of ψ alone whose gradient is the resting push. The approach term
   // only takes energy (it pushes against a particle's approach), so it has none.
   double potential(double rx, double rz, double nx, double nz) const {
-    const double psi = rx * nx + rz * nz;
-    if (psi <= 0.0) return 0.0;
-    const double xi = std::abs(-rx * nz + rz * nx);
-    if (xi >= spacing) return 0.0;
-    const double qq = psi / (2.0 * h);
-    if (qq >= 1.0) return 0.0;
-    const double sq = std::sqrt(qq);
-    return a_rest * 2.0 * h * (4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * qq * sq) * 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing));
+    const Reach r = reach(rx, rz, nx, nz);
+    if (!r.in) return 0.0;
+    const double sq = std::sqrt(r.q);
+    return a_rest * 2.0 * h * (4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * r.q * sq) * r.P;
   }
 
   template <class Viscosity>
