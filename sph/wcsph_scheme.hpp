@@ -27,20 +27,24 @@ class WcsphScheme final : public Scheme {
   double support() const override { return kernel_.support(); }
   bool wall_density_evolves() const override { return Wall::wall_density_evolves; }
   bool walls_store_energy() const override { return has_wall_potential; }
+  // Each particle's share in parallel, summed in particle order: the total does not depend
+  // on the thread count (an OpenMP reduction's would).
   double wall_energy(const Particles& P, const grid::CellList& cells) const override {
     double e = 0.0;
     if constexpr (has_wall_potential) {
       const int n = static_cast<int>(P.size());
       const double radius = kernel_.support();
-#pragma omp parallel for schedule(static) reduction(+ : e)
+      std::vector<double> e_p(n, 0.0);
+#pragma omp parallel for schedule(static)
       for (int a = 0; a < n; ++a) {
         if (P.kind[a] != Kind::fluid) continue;
         double phi = 0.0;
         cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double) {
           if (P.kind[b] == Kind::wall) phi += wall_.potential(rx, rz, P.nx[b], P.nz[b]);
         });
-        e += P.m[a] * phi;
+        e_p[a] = P.m[a] * phi;
       }
+      for (double v : e_p) e += v;
     }
     return e;
   }

@@ -23,11 +23,14 @@ using namespace surfsph;
 
 namespace {
 
-cases::CaseConfig tank_case(const std::string& name, const std::string& wall, double depth) {
+// Still water `depth` deep in a 0.6 m tank, 10 mm, Wendland, Fourtakas diffusion, c0 = 10 sqrt(g d);
+// `sets` as `surfsph run --set`.
+cases::CaseConfig tank_case(const std::string& name, const std::string& wall, double depth,
+                            const std::vector<std::string>& sets = {}) {
   const std::string toml = "[geometry]\ntank_length = 0.6\ntank_height = 0.5\n[[geometry.fluid]]\nx = [0.0, 0.6]\nz = [0.0, " +
                            std::to_string(depth) + "]\n[fluid]\nc0_coefficient = 10.0\n[sph]\ndx = 0.01\nkernel = \"wendland\"\ndensity = \"fourtakas2019\"\n" +
                            "[boundary]\ntype = \"" + wall + "\"\n[time]\nt_end = 1.0\n";
-  return cases::load_case(surfsph::testing::write_case(name, toml));
+  return cases::load_case(surfsph::testing::write_case(name, toml), sets);
 }
 
 }  // namespace
@@ -269,13 +272,10 @@ TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
 // holds the water off the wall and the load reads high.
 TEST(Repulsive, ProbesReadTheWallsLoadInStillWater) {
   const double d = 0.3;
-  const std::string toml =
-      "[geometry]\ntank_length = 0.6\ntank_height = 0.5\n[[geometry.fluid]]\nx = [0.0, 0.6]\nz = [0.0, 0.3]\n"
-      "[fluid]\nc0_coefficient = 10.0\n[sph]\ndx = 0.01\nkernel = \"wendland\"\ndensity = \"fourtakas2019\"\n"
-      "[boundary]\ntype = \"repulsive\"\n[time]\nsettle = 2.0\nsettle_damping_time = 0.5\nt_end = 0.3\n"
-      "[probes]\ninterval = 0.01\npoints = [{name = \"S1\", x = 0.6, z = 0.05}, {name = \"S2\", x = 0.6, z = 0.1}, "
-      "{name = \"S3\", x = 0.6, z = 0.15}, {name = \"S4\", x = 0.6, z = 0.2}, {name = \"S5\", x = 0.6, z = 0.25}]\n";
-  cases::CaseConfig c = cases::load_case(surfsph::testing::write_case("repulsive_probes", toml));
+  cases::CaseConfig c = tank_case("repulsive_probes", "repulsive", d,
+                                  {"time.settle=2.0", "time.settle_damping_time=0.5", "time.t_end=0.3", "probes.interval=0.01",
+                                   "probes.points=[{name = \"S1\", x = 0.6, z = 0.05}, {name = \"S2\", x = 0.6, z = 0.1}, "
+                                   "{name = \"S3\", x = 0.6, z = 0.15}, {name = \"S4\", x = 0.6, z = 0.2}, {name = \"S5\", x = 0.6, z = 0.25}]"});
   c.output.particles = false;
   c.coupling.grid.enabled = false;
   app::CaseRun run(c, {.threads = 2, .progress = false});
