@@ -4,8 +4,9 @@
 //   dam break (Lobovsky et al. 2014): the front's RMS error against the measured one, and
 //     the impact pressure at the downstream wall's sensors (coupling/pressure_probes.hpp)
 //     against the measured median peaks; with the case's scheme (that of the reference
-//     codes) and with density diffusion (the full report also: c0 = 10 sqrt(gH), mDBC walls,
-//     repulsive walls);
+//     codes) and with density diffusion (the full report also: XSPH, c0 = 10 sqrt(gH), mDBC
+//     walls, repulsive walls, and repulsive walls with diffusion and the inverse-power resting
+//     profile);
 //   still tank: the bed-pressure error and the largest spurious speed;
 //   flume (SF05): the wave height at G1 against the paddle's target, and the cost per period.
 #include <algorithm>
@@ -398,6 +399,10 @@ int report(const ReportOptions& o) {
       // "Repulsive walls")
       variants.push_back({"mdbc", {"sph.density=\"fourtakas2019\"", "boundary.type=\"mdbc\""}});
       variants.push_back({"repulsive", {"boundary.type=\"repulsive\""}});
+      // and with Fourtakas diffusion and the inverse-power resting profile (n = 4), with
+      // which a thin surge no longer floats on the push (README, "Repulsive walls")
+      variants.push_back({"rep_pow4", {"sph.density=\"fourtakas2019\"", "boundary.type=\"repulsive\"",
+                                       "boundary.repulsive_profile=\"inverse_power\"", "boundary.repulsive_power=4"}});
     }
     for (const auto& [variant, extra] : variants)
       for (double dx : plan.dambreak_dx) {

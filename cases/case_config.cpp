@@ -707,6 +707,12 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
     if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");
     if (s.wall_spacing < 0.1 * s.dx) b.fail("repulsive_spacing", "must be at least dx/10 (it sets the number of wall particles)");
+    const std::string profile = b.choice("repulsive_profile", {"monaghan_kos1999", "inverse_power"}, "monaghan_kos1999");
+    if (profile == "inverse_power") {
+      s.repulsive_power = static_cast<int>(b.integer("repulsive_power", 2, 8, 4));
+    } else if (b.has("repulsive_power")) {
+      b.fail("repulsive_power", "applies only with repulsive_profile = \"inverse_power\"");
+    }
     b.finish();
   }
   {

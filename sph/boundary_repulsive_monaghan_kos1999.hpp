@@ -24,6 +24,16 @@
 // a curl into the force along a side wall, and still water then gains energy (measured,
 // README). The moving part is SPHysics': ε(u⊥) = min(1, 20 |u⊥|/c0) for a particle
 // approaching the wall, 0 otherwise, with MK's A; it takes energy and gives none back.
+//
+// The resting profile. R̂ is soft: its local power d ln R̂ / d ln q is -0.74 at q0, so a
+// layer carrying a tenth of d0 rides at ψ ≈ 0.85 · 2h, and a dam-break surge a few cm deep
+// floats near the end of the reach and meets the downstream wall 12-15 mm up (README).
+// `power = n` (2-8) replaces R̂ in the resting part by the inverse power of a
+// Lennard-Jones-type core (Monaghan 1994, J. Comput. Phys. 110), cut to vanish at 2h:
+//   R_n(q) = q^(-n) - 1,
+// with A's resting part set by R_n(q0) as above. Ten times less load then moves the row
+// out by 10^(1/n) (n = 4: 1.8×, ψ ≈ 4.4 mm at dx = 5 mm, against 11 mm with R̂). The
+// approach term keeps R̂.
 #include <cmath>
 #include <numbers>
 
@@ -56,14 +66,32 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr bool walls_have_pressure = false;
   static constexpr bool walls_as_fluid = false;  // fluid_side below, not the fluid's terms
   double h, spacing;  // Δb
-  double a_rest;      // κ g d0 / R̂(q0), m/s²
+  int power;          // 0: R̂ at rest; n: R_n
+  double a_rest;      // κ g d0 / R(q0), m/s²
   double inv_c0;
 
   static double R_hat(double q) { return (1.0 - q) / std::sqrt(q); }
+  // The resting profile, R̂ or R_n, and its integral ∫_q^1 R(s) ds.
+  double R_rest(double q) const {
+    if (power == 0) return R_hat(q);
+    double p = 1.0;
+    for (int i = 0; i < power; ++i) p /= q;
+    return p - 1.0;
+  }
+  double R_rest_integral(double q) const {
+    if (power == 0) {
+      const double sq = std::sqrt(q);
+      return 4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * q * sq;
+    }
+    double p = 1.0;  // q^(1-n)
+    for (int i = 1; i < power; ++i) p /= q;
+    return (p - 1.0) / (power - 1) - (1.0 - q);
+  }
 
-  // kappa: kappa_for(the kernel, dx); g d0: the reference depth's hydrostatic pressure per ρ
-  BoundaryRepulsiveMonaghanKos1999(double h_, double spacing_, double dx, double kappa, double g_d0, double c0)
-      : h(h_), spacing(spacing_), a_rest(kappa * g_d0 / R_hat(dx / (4.0 * h_))), inv_c0(1.0 / c0) {}
+  // kappa: kappa_for(the kernel, dx); g d0: the reference depth's hydrostatic pressure per ρ;
+  // power: 0 for R̂, 2-8 for R_n
+  BoundaryRepulsiveMonaghanKos1999(double h_, double spacing_, double dx, double kappa, double g_d0, double c0, int power_ = 0)
+      : h(h_), spacing(spacing_), power(power_), a_rest(kappa * g_d0 / R_rest(dx / (4.0 * h_))), inv_c0(1.0 / c0) {}
 
   // Where a fluid particle at r_b + (rx, rz) sits in the reach of wall particle b (normal
   // (nx, nz)): q = ψ/2h and the raised cosine P(ξ); `in` false outside it (behind the wall,
@@ -87,20 +115,21 @@ struct BoundaryRepulsiveMonaghanKos1999 {
     if (!r.in) return 0.0;
     const double u_perp = s.u * nx + s.w * nz;  // walls are at rest
     const double eps_u = u_perp < 0.0 ? std::min(1.0, 20.0 * -u_perp * inv_c0) : 0.0;
-    const double A = a_rest + eps_u * 0.01 * s.cs * s.cs / h;
-    return A * R_hat(r.q) * r.P;
+    const double a_approach = eps_u * 0.01 * s.cs * s.cs / h;
+    if (power == 0) return (a_rest + a_approach) * R_hat(r.q) * r.P;
+    return (a_rest * R_rest(r.q) + a_approach * R_hat(r.q)) * r.P;
   }
 
-  // The potential of the resting push per unit fluid mass, m²/s²: a_rest P(ξ) ∫_ψ^2h R̂(s/2h) ds
-  //   = a_rest P(ξ) 2h (4/3 - 2 √q + 2/3 q^(3/2)).
+  // The potential of the resting push per unit fluid mass, m²/s²: a_rest P(ξ) ∫_ψ^2h R(s/2h) ds
+  //   = a_rest P(ξ) 2h (4/3 - 2 √q + 2/3 q^(3/2)) for R̂,
+  //     a_rest P(ξ) 2h ((q^(1-n) - 1)/(n - 1) - (1 - q)) for R_n.
   // Along a straight wall the P(ξ) of the wall particles sum to one, so the sum of this over
   // them is a function of ψ alone whose gradient is the resting push. The approach term
   // only takes energy (it pushes against a particle's approach), so it has none.
   double potential(double rx, double rz, double nx, double nz) const {
     const Reach r = reach(rx, rz, nx, nz);
     if (!r.in) return 0.0;
-    const double sq = std::sqrt(r.q);
-    return a_rest * 2.0 * h * (4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * r.q * sq) * r.P;
+    return a_rest * 2.0 * h * R_rest_integral(r.q) * r.P;
   }
 
   template <class Viscosity>
@@ -116,7 +145,7 @@ struct BoundaryRepulsiveMonaghanKos1999 {
 // The walls of a run (make_scheme's, and the pressure probes' on repulsive walls).
 inline BoundaryRepulsiveMonaghanKos1999 repulsive_walls(const SolverConfig& c) {
   const double kappa = c.kernel == KernelType::cubic ? kappa_for(CubicSpline(c.h), c.dx) : kappa_for(Wendland(c.h), c.dx);
-  return BoundaryRepulsiveMonaghanKos1999(c.h, c.wall_spacing, c.dx, kappa, c.g * c.depth, c.c0);
+  return BoundaryRepulsiveMonaghanKos1999(c.h, c.wall_spacing, c.dx, kappa, c.g * c.depth, c.c0, c.repulsive_power);
 }
 
 }  // namespace surfsph::sph

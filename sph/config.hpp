@@ -27,6 +27,7 @@ struct SolverConfig {
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off
   double wall_spacing = 0.005;  // Δb of repulsive walls
+  int repulsive_power = 0;      // their resting profile: 0 Monaghan & Kos's R̂, n the inverse power q^-n - 1
   double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold
   double cfl = 0.2;
   double fixed_dt = 0.0;     // > 0: fixed step

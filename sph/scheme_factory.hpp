@@ -24,7 +24,7 @@ namespace surfsph::sph {
 
 namespace detail {
 template <class T>
-std::string name_of(const T&) {
+std::string name_of(const T& term) {
   if constexpr (std::is_same_v<T, ArtificialViscosityMonaghan1992>) return "artificial viscosity (Monaghan 1992)";
   else if constexpr (std::is_same_v<T, LaminarViscosityLoShao2002>) return "laminar viscosity (Lo & Shao 2002)";
   else if constexpr (std::is_same_v<T, LaminarSps>) return "laminar viscosity (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006)";
@@ -32,7 +32,9 @@ std::string name_of(const T&) {
   else if constexpr (std::is_same_v<T, DensityDiffusionFourtakas2019>) return "density diffusion (Fourtakas et al. 2019)";
   else if constexpr (std::is_same_v<T, NoTerm>) return "";
   else if constexpr (std::is_same_v<T, BoundaryDynamicCrespo2007>) return "dynamic boundary particles (Crespo et al. 2007)";
-  else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>) return "repulsive boundary particles (Monaghan & Kos 1999)";
+  else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>)
+    return term.power == 0 ? "repulsive boundary particles (Monaghan & Kos 1999)"
+                           : "repulsive boundary particles (Monaghan & Kos 1999, resting profile q^-" + std::to_string(term.power) + " - 1)";
   else if constexpr (std::is_same_v<T, BoundaryMdbcEnglish2021>) return "modified dynamic boundary particles, mDBC (English et al. 2021)";
   else return std::string("XSPH (Monaghan 1989)");
 }

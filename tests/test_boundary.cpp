@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "analysis/series.hpp"
 #include "app/case_run.hpp"
 #include "cases/geometry.hpp"
 #include "coupling/pressure_probes.hpp"
@@ -170,9 +171,12 @@ TEST(Mdbc, NoGapBetweenWaterAndWallAfterTheDamBreakImpact) {
 // What is left is the water's compressibility, which κ (from a lattice of volume dx^2 at
 // one pressure) leaves out: at c0 = 10 sqrt(g d) the density rises 1 % over the depth, and
 // the same lattice sum done by hand with the Tait densities gives 0.18 g (0.00 g at 20).
+// The same holds for the inverse-power resting profile (its A is set by R_n(q0) alike).
 TEST(Repulsive, BedRowOfStillWaterStartsInEquilibrium) {
+  for (const int power : {0, 4})
   for (const auto& [c0_coefficient, limit] : {std::pair{10.0, 0.25}, std::pair{20.0, 0.05}}) {
     cases::CaseConfig c = tank_case("repulsive_rest", "repulsive", 0.3);
+    c.solver.repulsive_power = power;
     c.solver.c0 = c0_coefficient * std::sqrt(c.solver.g * 0.3);
     ASSERT_DOUBLE_EQ(c.solver.depth, 0.3);
     cases::Scene scene = cases::build_scene(c);
@@ -193,7 +197,8 @@ TEST(Repulsive, BedRowOfStillWaterStartsInEquilibrium) {
       worst = std::max(worst, std::abs(R.az[a]));
       ++n;
     }
-    std::printf("  c0 = %.0f sqrt(g d): bed row's largest |a_z| %.3f g\n", c0_coefficient, worst / g);
+    std::printf("  resting profile %s, c0 = %.0f sqrt(g d): bed row's largest |a_z| %.3f g\n", power ? "q^-4 - 1" : "R-hat",
+                c0_coefficient, worst / g);
     EXPECT_GE(n, 50);
     EXPECT_LT(worst, limit * g);
   }
@@ -203,39 +208,44 @@ TEST(Repulsive, BedRowOfStillWaterStartsInEquilibrium) {
 // push: beside a straight line of wall particles, at rest (no approach term), minus its
 // gradient along the normal is the push summed over the line, and along the wall it is zero
 // (the P(xi) sum to one); it vanishes at the push's reach 2h and grows towards the wall.
+// For both resting profiles, Monaghan & Kos's R-hat and the inverse power q^-4 - 1.
 TEST(Repulsive, SpringEnergyIsThePotentialOfTheRestingPush) {
-  const cases::CaseConfig c = tank_case("repulsive_potential", "repulsive", 0.3);
-  const sph::BoundaryRepulsiveMonaghanKos1999 walls = sph::repulsive_walls(c.solver);
-  const double db = c.solver.wall_spacing, h = c.solver.h;
-  auto sums = [&](double x, double z) {  // potential and normal push of the line z = 0, x_b = k db
-    double phi = 0, push = 0;
-    const sph::Self s{0, x, z, 0.0, 0.0, c.solver.rho0, 0.0, 0.0, c.solver.c0, 1.0 / c.solver.rho0};
-    for (int k = -200; k <= 200; ++k) {
-      phi += walls.potential(x - k * db, z, 0.0, 1.0);
-      push += walls.push(s, x - k * db, z, 0.0, 1.0);
-    }
-    return std::pair{phi, push};
-  };
-  const double d = 1e-6 * h;
-  double last = std::numeric_limits<double>::infinity();
-  for (double q : {0.05, 0.1, 0.2, 0.25, 0.4, 0.6, 0.8, 0.95}) {
-    const double z = 2 * h * q;
-    for (double x : {0.0, 0.3 * db, 0.5 * db}) {
-      const auto [phi, push] = sums(x, z);
-      const double dphi_dz = (sums(x, z + d).first - sums(x, z - d).first) / (2 * d);
-      const double dphi_dx = (sums(x + d, z).first - sums(x - d, z).first) / (2 * d);
-      EXPECT_NEAR(-dphi_dz, push, 1e-6 * push) << "q " << q << " x " << x;
-      EXPECT_NEAR(dphi_dx, 0.0, 1e-6 * push) << "q " << q << " x " << x;
-      if (x == 0.0) {
-        EXPECT_LT(phi, last) << "q " << q;
-        last = phi;
+  for (const int power : {0, 4}) {
+    SCOPED_TRACE(power ? "q^-4 - 1" : "R-hat");
+    cases::CaseConfig c = tank_case("repulsive_potential", "repulsive", 0.3);
+    c.solver.repulsive_power = power;
+    const sph::BoundaryRepulsiveMonaghanKos1999 walls = sph::repulsive_walls(c.solver);
+    const double db = c.solver.wall_spacing, h = c.solver.h;
+    auto sums = [&](double x, double z) {  // potential and normal push of the line z = 0, x_b = k db
+      double phi = 0, push = 0;
+      const sph::Self s{0, x, z, 0.0, 0.0, c.solver.rho0, 0.0, 0.0, c.solver.c0, 1.0 / c.solver.rho0};
+      for (int k = -200; k <= 200; ++k) {
+        phi += walls.potential(x - k * db, z, 0.0, 1.0);
+        push += walls.push(s, x - k * db, z, 0.0, 1.0);
+      }
+      return std::pair{phi, push};
+    };
+    const double d = 1e-6 * h;
+    double last = std::numeric_limits<double>::infinity();
+    for (double q : {0.05, 0.1, 0.2, 0.25, 0.4, 0.6, 0.8, 0.95}) {
+      const double z = 2 * h * q;
+      for (double x : {0.0, 0.3 * db, 0.5 * db}) {
+        const auto [phi, push] = sums(x, z);
+        const double dphi_dz = (sums(x, z + d).first - sums(x, z - d).first) / (2 * d);
+        const double dphi_dx = (sums(x + d, z).first - sums(x - d, z).first) / (2 * d);
+        EXPECT_NEAR(-dphi_dz, push, 1e-6 * push) << "q " << q << " x " << x;
+        EXPECT_NEAR(dphi_dx, 0.0, 1e-6 * push) << "q " << q << " x " << x;
+        if (x == 0.0) {
+          EXPECT_LT(phi, last) << "q " << q;
+          last = phi;
+        }
       }
     }
+    // continuous at the reach (the integral runs to 2h): just inside it, (1 - q)^2 / 2 of scale
+    EXPECT_EQ(sums(0.3 * db, 2 * h).first, 0.0);
+    EXPECT_GT(sums(0.3 * db, 1.998 * h).first, 0.0);
+    EXPECT_LT(sums(0.3 * db, 1.998 * h).first, 1e-5 * sums(0.3 * db, 0.1 * h).first);
   }
-  // continuous at the reach (the integral runs to 2h): just inside it, (1 - q)^2 / 2 of scale
-  EXPECT_EQ(sums(0.3 * db, 2 * h).first, 0.0);
-  EXPECT_GT(sums(0.3 * db, 1.998 * h).first, 0.0);
-  EXPECT_LT(sums(0.3 * db, 1.998 * h).first, 1e-5 * sums(0.3 * db, 0.1 * h).first);
 }
 
 // The dam break on repulsive walls (10 mm, the case's c0 = 20 sqrt(gH), to T = 2.57): the
@@ -260,6 +270,40 @@ TEST(Repulsive, DamBreakFrontAtTenMillimetres) {
   EXPECT_GT(r.energy_drift, -0.06);
   EXPECT_EQ(r.lost, 0u);
   EXPECT_EQ(r.outside_tank_max, 0u);
+}
+
+// The impact on the downstream wall with the inverse-power resting profile (n = 4), Fourtakas
+// diffusion, 7.5 mm, the case's c0 = 20 sqrt(gH): each raw peak of the wall-load probes at
+// the sensors 1-3 (3, 15, 30 mm) over T in [2.2, 3.5] within 50 % of Lobovsky et al.'s
+// medians 2.66 / 1.87 / 1.45 rho g H (measured 3.65 / 2.02 / 1.42; the report's rep_pow4
+// rows). With Monaghan & Kos's R-hat the surge floats on the push and meets the wall 12-15
+// mm up: P2 then reads 4.4 at 7.5 mm (the report's repulsive row; 4.3 at 5 mm with the same
+// diffusion), and it is the peak this test would fail on. The front stays within what
+// dynamic walls give (0.078 at 7.5 mm; measured 0.076) and nothing is lost.
+TEST(Repulsive, InversePowerImpactPeaksWithinHalfOfTheMeasuredAtSevenAndAHalfMillimetres) {
+  cases::CaseConfig c = surfsph::testing::load_project_case(
+      "dambreak_lobovsky.toml", {"sph.dx=0.0075", "sph.density=\"fourtakas2019\"", "boundary.type=\"repulsive\"",
+                                 "boundary.repulsive_profile=\"inverse_power\"", "boundary.repulsive_power=4", "time.t_end=0.62",
+                                 "time.output_interval=0.62", "output.particles=false"});
+  c.coupling.grid.enabled = false;
+  ASSERT_EQ(c.solver.repulsive_power, 4);
+  app::CaseRun run(c, {.threads = 2, .progress = false});
+  const app::RunResult r = run.run();
+  const double H = 0.3, g = c.solver.g, T_scale = std::sqrt(g / H);
+  ASSERT_EQ(r.pressure.size(), 4u);
+  const double measured[3] = {2.66, 1.87, 1.45};
+  for (int k = 0; k < 3; ++k) {
+    const analysis::Peak p = analysis::peak(analysis::rescaled(r.pressure[k], T_scale, 0.0, c.solver.rho0 * g * H), 2.2, 3.5);
+    std::printf("  P%d: raw peak %.2f rho g H at T = %.3f (measured median %.2f)\n", k + 1, p.y, p.t, measured[k]);
+    EXPECT_GT(p.y, 0.5 * measured[k]) << "P" << k + 1;
+    EXPECT_LT(p.y, 1.5 * measured[k]) << "P" << k + 1;
+    EXPECT_GT(p.t, 2.4) << "P" << k + 1;  // the first contact, not an earlier splash
+    EXPECT_LT(p.t, 3.0) << "P" << k + 1;
+  }
+  const analysis::Misfit m = surfsph::testing::lobovsky_front(c, r.front).misfit;
+  std::printf("  front RMS %.4f\n", m.rms);
+  EXPECT_LT(m.rms, 0.095);
+  EXPECT_EQ(r.lost, 0u);
 }
 
 // A probe on a repulsive wall reads what the wall carries (coupling/pressure_probes.hpp):

@@ -42,7 +42,9 @@ ProgramResult run_surfsph(const std::string& args, const std::string& prefix) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), s.str()};
 }
 
-cases::CaseConfig load_project_case(const std::string& file) { return cases::load_case(source_path("cases/" + file)); }
+cases::CaseConfig load_project_case(const std::string& file, const std::vector<std::string>& sets) {
+  return cases::load_case(source_path("cases/" + file), sets);
+}
 
 FrontComparison lobovsky_front(const cases::CaseConfig& c, const analysis::Series& front) {
   const auto& blk = c.geometry.fluid.front();

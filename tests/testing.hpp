@@ -2,6 +2,7 @@
 // Shared helpers of the test suite: case files written to a scratch folder, paths.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "analysis/series.hpp"
 #include "cases/case_config.hpp"
@@ -24,8 +25,8 @@ struct ProgramResult {
   std::string output;
 };
 ProgramResult run_surfsph(const std::string& args, const std::string& prefix = "");
-// Loads a case file from cases/, with some "[table] key = value" lines replaced.
-cases::CaseConfig load_project_case(const std::string& file);
+// Loads a case file from cases/, with `sets` applied as --set applies them (table.key=value).
+cases::CaseConfig load_project_case(const std::string& file, const std::vector<std::string>& sets = {});
 // A dam-break run's surge front (x_front against t, from a case of the column's shape:
 // cases/dambreak_lobovsky.toml) against Lobovsky et al.'s measured one, as X = (x - L)/H
 // against T = t sqrt(g/H); `misfit` over the measured points with T <= 2.5.
