@@ -266,12 +266,12 @@ void draw(const std::filesystem::path& png, const nlohmann::json& runs) {
   struct Key {
     std::string case_name, variant, metric, label;
   };
-  // eight curves, one per colour of the palette (the XSPH, c0 = 10 sqrt(gH) and repulsive rows
-  // are in results.json and the printed table)
+  // eight curves, one per colour of the palette (the XSPH, c0 = 10 sqrt(gH) and repulsive rows,
+  // and mDBC's front, are in results.json and the printed table)
   const Key keys[] = {
       {"dambreak", "reference", "front_rms", "dam break: front RMS error (X), the case's scheme"},
       {"dambreak", "diffusion", "front_rms", "dam break: front RMS error (X), + density diffusion"},
-      {"dambreak", "mdbc", "front_rms", "dam break: front RMS error (X), mDBC walls + density diffusion"},
+      {"dambreak", "rep_pow4", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, repulsive walls (q^-4 - 1) + density diffusion"},
       {"dambreak", "reference", "impact_peak_error", "dam break: impact peak |p/p_exp - 1| (worst of 3, 15, 30 mm), the case's scheme"},
       {"dambreak", "diffusion", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, + density diffusion"},
       {"dambreak", "mdbc", "impact_peak_error", "dam break: impact peak |p/p_exp - 1|, mDBC walls + density diffusion"},

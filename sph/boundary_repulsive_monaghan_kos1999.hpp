@@ -33,7 +33,9 @@
 //   R_n(q) = q^(-n) - 1,
 // with A's resting part set by R_n(q0) as above. Ten times less load then moves the row
 // out by 10^(1/n) (n = 4: 1.8×, ψ ≈ 4.4 mm at dx = 5 mm, against 11 mm with R̂). The
-// approach term keeps R̂.
+// approach term keeps R̂. With n = 4 and density diffusion the dam break's impact peaks come
+// within 50 % of the measured at 7.5 and 5 mm, but the front runs faster (README, "Impact
+// pressure"); the default stays R̂.
 #include <cmath>
 #include <numbers>
 
