@@ -313,33 +313,39 @@ TEST(Repulsive, InversePowerImpactPeaksWithinHalfOfTheMeasuredAtSevenAndAHalfMil
 // second row too), and further off than the load at each of them: it is why the load is the
 // probe's reading on these walls.
 // Nearer the surface (z = 20, 25 cm: printed) the push, which does not fall with depth,
-// holds the water off the wall and the load reads high.
+// holds the water off the wall and the load reads high (7-16 %). With the inverse-power
+// resting profile (q^-4 - 1) the push follows the load, and the whole wall, 5-25 cm, reads
+// within 5 % (measured 1.5 / 0.7 / 2.3 / 2.3 / 1.6 %; the fluid average 4-8 % high).
 TEST(Repulsive, ProbesReadTheWallsLoadInStillWater) {
   const double d = 0.3;
-  cases::CaseConfig c = tank_case("repulsive_probes", "repulsive", d,
-                                  {"time.settle=2.0", "time.settle_damping_time=0.5", "time.t_end=0.3", "probes.interval=0.01",
-                                   "probes.points=[{name = \"S1\", x = 0.6, z = 0.05}, {name = \"S2\", x = 0.6, z = 0.1}, "
-                                   "{name = \"S3\", x = 0.6, z = 0.15}, {name = \"S4\", x = 0.6, z = 0.2}, {name = \"S5\", x = 0.6, z = 0.25}]"});
-  c.output.particles = false;
-  c.coupling.grid.enabled = false;
-  app::CaseRun run(c, {.threads = 2, .progress = false});
-  const app::RunResult r = run.run();
-  ASSERT_EQ(r.pressure.size(), 5u);
-  const double rho0 = c.solver.rho0, g = c.solver.g;
-  const std::vector<double> fluid_avg =
-      coupling::probe_pressures(c.probes.probes, run.simulation().particles(), run.simulation().eos(), c.solver.kernel, c.solver.h);
-  for (std::size_t k = 0; k < 5; ++k) {
-    const analysis::Series& s = r.pressure[k];
-    ASSERT_GE(s.size(), 25u);
-    double mean = 0;
-    for (double p : s.y) mean += p;
-    mean /= s.size();
-    const double p_ref = rho0 * g * (d - c.probes.probes[k].z);
-    std::printf("  %s: wall load %.3f, fluid average %.3f of rho0 g (d - z)\n", c.probes.probes[k].name.c_str(), mean / p_ref,
-                fluid_avg[k] / p_ref);
-    if (c.probes.probes[k].z > 0.5 * d) continue;
-    EXPECT_NEAR(mean / p_ref, 1.0, 0.05) << c.probes.probes[k].name;
-    EXPECT_LT(std::abs(mean / p_ref - 1.0), std::abs(fluid_avg[k] / p_ref - 1.0)) << c.probes.probes[k].name;
+  for (const int power : {0, 4}) {
+    SCOPED_TRACE(power ? "q^-4 - 1" : "R-hat");
+    cases::CaseConfig c = tank_case("repulsive_probes", "repulsive", d,
+                                    {"time.settle=2.0", "time.settle_damping_time=0.5", "time.t_end=0.3", "probes.interval=0.01",
+                                     "probes.points=[{name = \"S1\", x = 0.6, z = 0.05}, {name = \"S2\", x = 0.6, z = 0.1}, "
+                                     "{name = \"S3\", x = 0.6, z = 0.15}, {name = \"S4\", x = 0.6, z = 0.2}, {name = \"S5\", x = 0.6, z = 0.25}]"});
+    c.solver.repulsive_power = power;
+    c.output.particles = false;
+    c.coupling.grid.enabled = false;
+    app::CaseRun run(c, {.threads = 2, .progress = false});
+    const app::RunResult r = run.run();
+    ASSERT_EQ(r.pressure.size(), 5u);
+    const double rho0 = c.solver.rho0, g = c.solver.g;
+    const std::vector<double> fluid_avg =
+        coupling::probe_pressures(c.probes.probes, run.simulation().particles(), run.simulation().eos(), c.solver.kernel, c.solver.h);
+    for (std::size_t k = 0; k < 5; ++k) {
+      const analysis::Series& s = r.pressure[k];
+      ASSERT_GE(s.size(), 25u);
+      double mean = 0;
+      for (double p : s.y) mean += p;
+      mean /= s.size();
+      const double p_ref = rho0 * g * (d - c.probes.probes[k].z);
+      std::printf("  %s, %s: wall load %.3f, fluid average %.3f of rho0 g (d - z)\n", power ? "q^-4 - 1" : "R-hat",
+                  c.probes.probes[k].name.c_str(), mean / p_ref, fluid_avg[k] / p_ref);
+      if (power == 0 && c.probes.probes[k].z > 0.5 * d) continue;  // R-hat: the lower half only
+      EXPECT_NEAR(mean / p_ref, 1.0, 0.05) << c.probes.probes[k].name;
+      EXPECT_LT(std::abs(mean / p_ref - 1.0), std::abs(fluid_avg[k] / p_ref - 1.0)) << c.probes.probes[k].name;
+    }
+    EXPECT_EQ(r.lost, 0u);
   }
-  EXPECT_EQ(r.lost, 0u);
 }
