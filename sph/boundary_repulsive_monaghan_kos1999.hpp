@@ -28,8 +28,9 @@
 // The resting profile. R̂ is soft: its local power d ln R̂ / d ln q is -0.74 at q0, so a
 // layer carrying a tenth of d0 rides at ψ ≈ 0.85 · 2h, and a dam-break surge a few cm deep
 // floats near the end of the reach and meets the downstream wall 12-15 mm up (README).
-// `power = n` (2-8) replaces R̂ in the resting part by the inverse power of a
-// Lennard-Jones-type core (Monaghan 1994, J. Comput. Phys. 110), cut to vanish at 2h:
+// `boundary.repulsive_profile = "inverse_power"` with `repulsive_power = n` (2-8) replaces R̂
+// in the resting part by the inverse power of a Lennard-Jones-type core (Monaghan 1994,
+// J. Comput. Phys. 110), cut to vanish at 2h:
 //   R_n(q) = q^(-n) - 1,
 // with A's resting part set by R_n(q0) as above. Ten times less load then moves the row
 // out by 10^(1/n) (n = 4: 1.8×, ψ ≈ 4.4 mm at dx = 5 mm, against 11 mm with R̂). The
@@ -68,7 +69,10 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   static constexpr bool walls_have_pressure = false;
   static constexpr bool walls_as_fluid = false;  // fluid_side below, not the fluid's terms
   double h, spacing;  // Δb
-  int power;          // 0: R̂ at rest; n: R_n
+  // 0: R̂ at rest; n: R_n. A run-time choice: it is looked at for fluid-wall pairs only, the
+  // same way for every pair of a run; as a template parameter it would double the repulsive
+  // schemes' instantiations.
+  int power;
   double a_rest;      // κ g d0 / R(q0), m/s²
   double inv_c0;
 
