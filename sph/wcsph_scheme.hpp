@@ -133,8 +133,12 @@ class WcsphScheme final : public Scheme {
     const int n = static_cast<int>(P.size());
     const int indexed = static_cast<int>(cells.indexed());
     double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
-    // dynamic: wall particles cost far less than fluid ones, and they are unevenly spread
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : acc2_max) reduction(min : dt_cv)
+    // static: each thread takes the contiguous half of the (cell-sorted) particles that the
+    // integrator's static loops gave it, so it mostly reads lines its own core wrote. Dynamic
+    // chunks of 256 balanced the cheaper wall particles better but had each core read half
+    // its particles from the other's cache: at 80 k on 2 threads, interleaved, they took
+    // 20.1-25.5 s of CPU against static's 19.8-23.0 s (one thread: 19.3-21.3 s). README, "Speed".
+#pragma omp parallel for schedule(static) reduction(max : acc2_max) reduction(min : dt_cv)
     for (int a = 0; a < n; ++a) {
       const Kind ka = P.kind[a];
       if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
