@@ -77,21 +77,19 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   double inv_c0;
 
   static double R_hat(double q) { return (1.0 - q) / std::sqrt(q); }
-  // The resting profile, R̂ or R_n, and its integral ∫_q^1 R(s) ds.
-  double R_rest(double q) const {
-    if (power == 0) return R_hat(q);
+  static double inv_pow(double q, int k) {  // q^-k
     double p = 1.0;
-    for (int i = 0; i < power; ++i) p /= q;
-    return p - 1.0;
+    for (int i = 0; i < k; ++i) p /= q;
+    return p;
   }
+  // The resting profile, R̂ or R_n, and its integral ∫_q^1 R(s) ds.
+  double R_rest(double q) const { return power == 0 ? R_hat(q) : inv_pow(q, power) - 1.0; }
   double R_rest_integral(double q) const {
     if (power == 0) {
       const double sq = std::sqrt(q);
       return 4.0 / 3.0 - 2.0 * sq + 2.0 / 3.0 * q * sq;
     }
-    double p = 1.0;  // q^(1-n)
-    for (int i = 1; i < power; ++i) p /= q;
-    return (p - 1.0) / (power - 1) - (1.0 - q);
+    return (inv_pow(q, power - 1) - 1.0) / (power - 1) - (1.0 - q);
   }
 
   // kappa: kappa_for(the kernel, dx); g d0: the reference depth's hydrostatic pressure per ρ;
