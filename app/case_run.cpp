@@ -17,6 +17,7 @@
 #include <omp.h>
 #endif
 
+#include "analysis/overturn.hpp"
 #include "cases/geometry.hpp"
 #include "grid/series_file.hpp"
 #include "viz/grid_vti.hpp"
@@ -117,6 +118,7 @@ void CaseRun::set_up() {
   } else {
     if (!opt_.out_dir.empty()) set_up_outputs();
     settle();
+    if (cfg_.initial.standing_wave && settle_failure_.empty()) start_standing_wave();
   }
   if (cfg_.wavemaker.enabled) {
     const cases::WavemakerConfig& w = cfg_.wavemaker;
@@ -149,6 +151,7 @@ void CaseRun::set_up_outputs() {
   diag_log_ = CsvLog(opt_.out_dir / "diagnostics.csv", kDiagnosticsHeader);
   lost_log_ = CsvLog(opt_.out_dir / "lost.csv", kLostHeader);
   if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", kFrontHeader);
+  if (cfg_.breaking.enabled) breaking_log_ = CsvLog(opt_.out_dir / "breaking.csv", kBreakingHeader);
   if (!cfg_.probes.probes.empty()) probe_log_ = CsvLog(opt_.out_dir / "pressure.csv", probe_header(cfg_.probes));
   if (coupler_) {
     const coupling::CouplingConfig& cc = cfg_.coupling;
@@ -211,6 +214,8 @@ void CaseRun::resume_outputs(const RunProgress& p) {
   diag_log_ = CsvLog::resume(out / "diagnostics.csv", kDiagnosticsHeader, p.diagnostics.size());
   lost_log_ = CsvLog::resume(out / "lost.csv", kLostHeader, std::size_t(p.lost_rows));
   if (cfg_.output.front_interval > 0) front_log_ = CsvLog::resume(out / "front.csv", kFrontHeader, p.front.size());
+  const std::size_t breaking_rows = p.breaking_rows.size() / kBreakingColumns;
+  if (cfg_.breaking.enabled) breaking_log_ = CsvLog::resume(out / "breaking.csv", kBreakingHeader, breaking_rows);
   const std::size_t probe_rows = cfg_.probes.probes.empty() ? 0 : p.probe_rows.size() / (cfg_.probes.probes.size() + 1);
   if (!cfg_.probes.probes.empty()) probe_log_ = CsvLog::resume(out / "pressure.csv", probe_header(cfg_.probes), probe_rows);
   if (coupler_) {
@@ -226,6 +231,7 @@ void CaseRun::resume_outputs(const RunProgress& p) {
   next_output_ = p.output_index * cfg_.output_interval;
   next_diag_ = p.diagnostics.size() * cfg_.output.diagnostics_interval;
   next_front_ = p.front.size() * cfg_.output.front_interval;
+  next_breaking_ = breaking_rows * cfg_.breaking.interval;
   next_probe_ = probe_rows * cfg_.probes.interval;
   next_gauge_ = p.gauge_samples * cfg_.coupling.gauges.interval;
   next_grid_ = p.grid_samples * cfg_.coupling.grid.interval;
@@ -261,6 +267,20 @@ void CaseRun::settle() {
   progress_.settle_steps = sim_->steps();
   sim_->damp_velocities(0.0);
   sim_->reset_clock();
+}
+
+// [initial] standing_wave: the fluid takes the linear wave's velocities (flat surface, t = 0).
+void CaseRun::start_standing_wave() {
+  const cases::StandingWave wave = standing_wave(cfg_);
+  sph::Particles& P = sim_->particles();
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) wave.velocity(P.x[a], P.z[a], 0.0, P.u[a], P.w[a]);
+}
+
+cases::StandingWave standing_wave(const cases::CaseConfig& c) {
+  const double z_bed = c.geometry.bed.front()[1];
+  return cases::StandingWave::make(c.initial.amplitude, c.initial.mode, c.geometry.tank_length, c.still_water_level - z_bed, z_bed,
+                                   c.solver.g);
 }
 
 void CaseRun::write_output() {
@@ -355,6 +375,36 @@ void CaseRun::record_front() {
   progress_.front.y.push_back(x_front);
   front_log_.row("%.6f,%.6f", sim_->time(), x_front);
   next_front_ = progress_.front.size() * cfg_.output.front_interval;
+}
+
+// [breaking]: the overturn of the fluid in the window (analysis/overturn.hpp), one row of
+// breaking.csv; `surfsph waves` groups the rows into each wave's plunge and touchdown.
+void CaseRun::record_breaking() {
+  const cases::BreakingConfig& b = cfg_.breaking;
+  analysis::OverturnOptions o;
+  o.x0 = b.window[0], o.x1 = b.window[1], o.z0 = b.window[2], o.z1 = b.window[3];
+  o.cell = b.cell;
+  o.seed_level = cfg_.still_water_level;
+  o.min_gap = b.min_gap, o.min_columns = b.min_columns, o.min_pocket = b.min_pocket;
+  const sph::Particles& P = sim_->particles();
+  std::vector<double> x, z;  // the fluid over the window's columns (the last one's whole width)
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid && P.x[a] >= o.x0 && P.x[a] < o.x1 + o.cell) x.push_back(P.x[a]), z.push_back(P.z[a]);
+  const analysis::Overturn r = analysis::detect_overturn(x, z, o);
+  const double row[kBreakingColumns] = {sim_->time(), double(r.overhung_columns), r.toe_x, r.tip_x, r.tip_z,
+                                        double(r.pocket_cells), r.pocket_x, r.crest_x, r.crest_z};
+  std::vector<double>& rows = progress_.breaking_rows;
+  rows.insert(rows.end(), row, row + kBreakingColumns);
+  std::string line;
+  char v[32];
+  for (std::size_t k = 0; k < kBreakingColumns; ++k) {
+    if (k == 1 || k == 5) std::snprintf(v, sizeof v, ",%d", int(row[k]));
+    else if (std::isfinite(row[k])) std::snprintf(v, sizeof v, k == 0 ? "%.6f" : ",%.6f", row[k]);
+    else std::snprintf(v, sizeof v, ",");  // nothing there (no overturn, no pocket)
+    line += v;
+  }
+  breaking_log_.row("%s", line.c_str());
+  next_breaking_ = double(rows.size() / kBreakingColumns) * b.interval;
 }
 
 void CaseRun::record_probes() {
@@ -521,6 +571,7 @@ RunResult CaseRun::run() {
     if (fresh) {  // the t = 0 outputs (a continued run has them already)
       write_output();
       if (cfg_.output.front_interval > 0) record_front();
+      if (cfg_.breaking.enabled) record_breaking();
       if (!cfg_.probes.probes.empty()) record_probes();
       record_diagnostics();
       sample_coupling(false);
@@ -536,6 +587,7 @@ RunResult CaseRun::run() {
         break;
       }
       if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
+      if (cfg_.breaking.enabled && sim_->time() >= next_breaking_) record_breaking();
       if (!cfg_.probes.probes.empty() && sim_->time() >= next_probe_) record_probes();
       if (sim_->time() >= next_diag_ - 1e-12) record_diagnostics();
       if (sim_->time() >= next_output_ - 1e-12) write_output();
@@ -605,6 +657,7 @@ RunResult CaseRun::run() {
     if (phase_ && !opt_.out_dir.empty()) write_turbulence_fields();
     diag_log_.close();
     front_log_.close();
+    breaking_log_.close();
     probe_log_.close();
     lost_log_.close();
     if (gauge_rec_) gauge_rec_->close();
@@ -682,6 +735,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["fluid_outside_tank_max"] = r.outside_tank_max;
   j["max_speed_end_m_per_s"] = r.end.u_max;
   if (!r.front.t.empty()) j["front_file"] = "front.csv";
+  if (cfg_.breaking.enabled) j["breaking_file"] = "breaking.csv";
   if (!cfg_.probes.probes.empty()) j["pressure_file"] = "pressure.csv";
   if (pvd_) j["particles_pvd"] = "particles.pvd";
   if (coupler_) {

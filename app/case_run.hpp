@@ -14,6 +14,7 @@
 #include "app/checkpoint.hpp"
 #include "app/csv_log.hpp"
 #include "cases/case_config.hpp"
+#include "cases/standing_wave.hpp"
 #include "coupling/coupler.hpp"
 #include "sph/simulation.hpp"
 #include "viz/pvd_collection.hpp"
@@ -95,6 +96,9 @@ double expected_rate(const sph::SolverConfig& s);
 CaseEstimate estimate(const cases::CaseConfig& c);
 double estimate_dt(const cases::CaseConfig& c);  // the time step at rest
 
+// The linear standing wave of a case with [initial] type = "standing_wave".
+cases::StandingWave standing_wave(const cases::CaseConfig& c);
+
 class CaseRun {
  public:
   CaseRun(cases::CaseConfig cfg, RunOptions opt);
@@ -112,8 +116,10 @@ class CaseRun {
   void set_up_outputs();
   void resume_outputs(const RunProgress& p);
   void settle();
+  void start_standing_wave();
   void write_output();
   void record_front();
+  void record_breaking();
   void record_probes();
   void record_diagnostics();
   void record_lost(const std::vector<sph::LostParticle>& lost);
@@ -135,6 +141,9 @@ class CaseRun {
   RunProgress progress_;
   double next_output_ = 0, next_front_ = 0, next_probe_ = 0, next_diag_ = 0, next_log_wall_ = 0;
   CsvLog diag_log_, front_log_, probe_log_, lost_log_;
+  // [breaking]: the overturn recorder's breaking.csv and when its next sample is due
+  CsvLog breaking_log_;
+  double next_breaking_ = 0;
   std::size_t lost_total_ = 0;
   std::vector<sph::LostParticle> lost_;
   std::vector<double> vorticity_;

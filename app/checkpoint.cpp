@@ -86,6 +86,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     for (std::size_t i = 0; i < r.front.size(); ++i) front.insert(front.end(), {r.front.t[i], r.front.y[i]});
     f.add_array("run/front", {r.front.size(), 2}, front, "s, m");
     f.add_array("run/probe_rows", {r.probe_rows.size()}, r.probe_rows, "t (s), p (Pa) of each probe, row after row");
+    f.add_array("run/breaking_rows", {r.breaking_rows.size()}, r.breaking_rows, "breaking.csv rows, one after the other (NaN: an empty cell)");
     std::vector<double> rows;
     for (const DiagnosticsRow& d : r.diagnostics) {
       rows.insert(rows.end(), {d.t, d.dt, double(d.steps)});
@@ -164,6 +165,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       r.front.y.push_back(front[i + 1]);
     }
     if (f.has("run/probe_rows")) r.probe_rows = f.read("run/probe_rows").values;  // absent before [probes]
+    if (f.has("run/breaking_rows")) r.breaking_rows = f.read("run/breaking_rows").values;  // absent before [breaking]
     const auto rows = f.read("run/diagnostics").values;
     for (std::size_t i = 0; i + kRowColumns <= rows.size(); i += kRowColumns) {
       const double* v = rows.data() + i;

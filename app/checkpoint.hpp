@@ -47,12 +47,19 @@ struct RunProgress {
   std::vector<double> particle_pvd_t, grid_pvd_t;  // the .pvd members' times
   analysis::Series front;
   std::vector<double> probe_rows;  // [probes] samples: t, p_1 .. p_n per row
+  std::vector<double> breaking_rows;  // [breaking] samples: the kBreakingColumns values of each breaking.csv row
   std::vector<DiagnosticsRow> diagnostics;
   sph::Diagnostics start;
   // the online grid statistics ([turbulence] grid): samples taken and the raw sums
   std::int64_t phase_samples = 0;
   std::vector<double> phase_sums;
 };
+
+// breaking.csv, one row per [breaking] sample (analysis/overturn.hpp; app/case_run.cpp writes
+// it, `surfsph waves` reads it), and RunProgress::breaking_rows, the same rows flattened.
+// An empty cell (NaN in the rows): nothing there (no overturn, no pocket).
+inline constexpr const char* kBreakingHeader = "t_s,overhung_columns,toe_x_m,tip_x_m,tip_z_m,pocket_cells,pocket_x_m,crest_x_m,crest_z_m";
+inline constexpr std::size_t kBreakingColumns = 9;
 
 struct Checkpoint {
   std::string case_toml;  // the case as run (with its --set overrides), to check a restart against

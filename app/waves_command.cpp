@@ -5,12 +5,17 @@
 #include <cmath>
 #include <numbers>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
+#include "analysis/overturn.hpp"
 #include "analysis/waves.hpp"
+#include "app/checkpoint.hpp"
 #include "app/report_format.hpp"
 #include "cases/case_config.hpp"
 #include "sph/piston_wavemaker.hpp"
@@ -41,7 +46,99 @@ std::vector<double> minus(std::vector<double> v, double level) {
   return v;
 }
 
+// Mean and sample std (n - 1) of the finite values (NaN: none; the std: fewer than two).
+std::pair<double, double> mean_std(const std::vector<double>& v) {
+  double s = 0, n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) s += x, ++n;
+  if (n == 0) return {nan, nan};
+  const double m = s / n;
+  double ss = 0;
+  for (double x : v)
+    if (std::isfinite(x)) ss += (x - m) * (x - m);
+  return {m, n > 1 ? std::sqrt(ss / (n - 1)) : nan};
+}
+
+// The plunge from the overturn samples (waves_command.hpp); `gauges` sorted by x.
+PlungeReport plunge_report(const cases::CaseConfig& c, const std::vector<analysis::OverturnSample>& samples, double period,
+                           double warmup_periods, const std::vector<GaugeWaves>& gauges, const std::filesystem::path& file) {
+  PlungeReport p;
+  // the warm-up as for a gauge at the window's offshore edge: the waves that reach it after
+  p.t_start_s = statistics_start(c, period, warmup_periods, c.breaking.enabled ? c.breaking.window[0] : 0.0);
+  try {
+    p.episodes = analysis::overturn_episodes(samples, period, p.t_start_s, c.breaking.enabled ? c.breaking.min_pocket : 3);
+  } catch (const std::invalid_argument& e) {
+    throw cases::CaseError(file.string() + ": " + e.what());
+  }
+  std::vector<double> xp, xt, xpocket, db;
+  for (const analysis::OverturnEpisode& e : p.episodes) {
+    xp.push_back(e.x_p);
+    xt.push_back(e.x_touchdown);
+    xpocket.push_back(e.touchdown_pocket_x);
+    db.push_back(c.still_water_level - c.geometry.bed_z(e.x_p));
+    p.touchdowns += std::isfinite(e.x_touchdown);
+  }
+  std::tie(p.x_p_m, p.x_p_std_m) = mean_std(xp);
+  std::tie(p.touchdown_x_m, p.touchdown_x_std_m) = mean_std(xt);
+  p.touchdown_pocket_x_m = mean_std(xpocket).first;
+  std::tie(p.d_b_m, p.d_b_std_m) = mean_std(db);
+  p.H_b_m = p.H_b_std_m = nan;
+  for (std::size_t i = 0; i < gauges.size(); ++i)
+    if (gauges[i].x_m <= p.x_p_m + 1e-9 && std::isfinite(gauges[i].H_m) && (!p.H_b_gauge || gauges[i].H_m > gauges[*p.H_b_gauge].H_m))
+      p.H_b_gauge = i;
+  if (p.H_b_gauge) p.H_b_m = gauges[*p.H_b_gauge].H_m, p.H_b_std_m = gauges[*p.H_b_gauge].H_std_m;
+  p.H_b_over_d_b = p.d_b_m > 0 ? p.H_b_m / p.d_b_m : nan;
+  // the two scatters as independent relative errors
+  p.H_b_over_d_b_std = p.H_b_over_d_b * std::hypot(p.H_b_std_m / p.H_b_m, p.d_b_std_m / p.d_b_m);
+  p.x_p_error_m = std::abs(p.x_p_m - PlungeReference::x_p_m);
+  p.H_b_error = p.H_b_m / PlungeReference::H_b_m - 1;
+  return p;
+}
+
 }  // namespace
+
+std::vector<analysis::OverturnSample> read_breaking_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw cases::CaseError(file.string() + ": cannot be read, or empty");
+  if (line != kBreakingHeader)
+    throw cases::CaseError(file.string() + ": line 1: not the header of breaking.csv (" + std::string(kBreakingHeader) + ")");
+  std::vector<analysis::OverturnSample> out;
+  std::vector<std::string> rows;
+  while (std::getline(in, line))
+    if (!line.empty()) rows.push_back(line);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<double> v;
+    std::size_t begin = 0;
+    bool bad = false;
+    while (true) {
+      const std::size_t end = std::min(rows[r].find(',', begin), rows[r].size());
+      const std::string cell = rows[r].substr(begin, end - begin);
+      if (cell.empty()) {
+        v.push_back(nan);
+      } else {
+        char* stop = nullptr;
+        v.push_back(std::strtod(cell.c_str(), &stop));
+        bad |= *stop != '\0';
+      }
+      if (end == rows[r].size()) break;
+      begin = end + 1;
+    }
+    if (v.size() != kBreakingColumns || bad || !std::isfinite(v[0])) {
+      if (r + 1 == rows.size()) break;  // a run killed in the middle of its last row
+      throw cases::CaseError(file.string() + ": line " + std::to_string(r + 2) + ": not " + std::to_string(kBreakingColumns) +
+                             " numbers (or empty cells) with t first");
+    }
+    analysis::OverturnSample s;
+    s.t = v[0];
+    s.o.overhung_columns = std::isfinite(v[1]) ? int(v[1]) : 0;
+    s.o.toe_x = v[2], s.o.tip_x = v[3], s.o.tip_z = v[4];
+    s.o.pocket_cells = std::isfinite(v[5]) ? int(v[5]) : 0;
+    s.o.pocket_x = v[6], s.o.crest_x = v[7], s.o.crest_z = v[8];
+    out.push_back(s);
+  }
+  return out;
+}
 
 // Time for linear waves of this period to travel from the paddle (x = 0) to x at the group
 // velocity c_g = (w/k) (1 + 2kd / sinh 2kd) / 2 of the local still depth (0 past the shoreline).
@@ -160,6 +257,9 @@ WavesReport waves_command(const WavesRequest& request) {
   for (std::size_t i = 0; i < report.gauges.size(); ++i)
     if (std::isfinite(report.gauges[i].H_m) && (!highest || report.gauges[i].H_m > report.gauges[*highest].H_m)) highest = i;
 
+  if (const auto breaking_file = run / "breaking.csv"; std::filesystem::exists(breaking_file))
+    report.plunge = plunge_report(c, read_breaking_csv(breaking_file), period, request.warmup_periods, report.gauges, breaking_file);
+
   const std::filesystem::path out = request.out.empty() ? run / "waves" : request.out;
   std::filesystem::create_directories(out);
 
@@ -239,6 +339,48 @@ WavesReport waves_command(const WavesRequest& request) {
       j["highest"] = {{"gauge", report.gauges[*highest].gauge}, {"x_m", report.gauges[*highest].x_m}, {"H_m", report.gauges[*highest].H_m}};
     else
       j["highest"] = nullptr;
+    if (report.plunge) {
+      const PlungeReport& p = *report.plunge;
+      nlohmann::json episodes = nlohmann::json::array(), xps = nlohmann::json::array(), xts = nlohmann::json::array();
+      for (const analysis::OverturnEpisode& e : p.episodes) {
+        episodes.push_back({{"t_start_s", e.t_start},
+                            {"x_p_m", json_number(e.x_p)},
+                            {"crest_z_m", json_number(e.crest_z)},
+                            {"max_overhung_columns", e.max_overhung_columns},
+                            {"t_last_overturned_s", json_number(e.t_last_overturned)},
+                            {"t_touchdown_s", json_number(e.t_touchdown)},
+                            {"x_touchdown_m", json_number(e.x_touchdown)},
+                            {"touchdown_pocket_x_m", json_number(e.touchdown_pocket_x)}});
+        xps.push_back(json_number(e.x_p));
+        xts.push_back(json_number(e.x_touchdown));
+      }
+      nlohmann::json params = nullptr;
+      if (c.breaking.enabled)
+        params = {{"window_m", c.breaking.window}, {"interval_s", c.breaking.interval}, {"cell_m", c.breaking.cell},
+                  {"min_gap", c.breaking.min_gap}, {"min_columns", c.breaking.min_columns}, {"min_pocket", c.breaking.min_pocket}};
+      using R = PlungeReference;
+      j["plunge"] = {
+          {"source", "breaking.csv"},
+          {"definition", analysis::kOverturnDefinition},
+          {"H_b_definition", "the largest mean zero up-crossing H of the gauges at or offshore of mean x_p; d_b = still_water_level - bed_z(x_p)"},
+          {"parameters", params},
+          {"t_start_s", p.t_start_s},
+          {"episodes", p.episodes.size()},
+          {"x_p_m", {{"mean", json_number(p.x_p_m)}, {"std", json_number(p.x_p_std_m)}, {"per_episode", xps}}},
+          {"touchdown_x_m", {{"mean", json_number(p.touchdown_x_m)}, {"std", json_number(p.touchdown_x_std_m)}, {"per_episode", xts},
+                             {"touchdowns", p.touchdowns}, {"pocket_x_mean", json_number(p.touchdown_pocket_x_m)}}},
+          {"H_b_m", {{"value", json_number(p.H_b_m)}, {"std", json_number(p.H_b_std_m)},
+                     {"gauge", p.H_b_gauge ? nlohmann::json(report.gauges[*p.H_b_gauge].gauge) : nlohmann::json(nullptr)},
+                     {"x_m", p.H_b_gauge ? nlohmann::json(report.gauges[*p.H_b_gauge].x_m) : nlohmann::json(nullptr)}}},
+          {"d_b_m", {{"mean", json_number(p.d_b_m)}, {"std", json_number(p.d_b_std_m)}}},
+          {"H_b_over_d_b", {{"value", json_number(p.H_b_over_d_b)}, {"std", json_number(p.H_b_over_d_b_std)}}},
+          {"per_episode", episodes},
+          {"experiment", {{"source", R::source}, {"x_p_m", R::x_p_m}, {"x_p_std_m", R::x_p_std_m}, {"H_b_m", R::H_b_m},
+                          {"d_b_m", R::d_b_m}, {"H_b_over_d_b", R::H_b_over_d_b}}},
+          {"errors", {{"x_p_abs_m", json_number(p.x_p_error_m)}, {"H_b_relative", json_number(p.H_b_error)}}}};
+    } else {
+      j["plunge"] = nullptr;
+    }
     viz::write_atomically(out / "waves.json", j.dump(2) + "\n");
     report.files.push_back(out / "waves.json");
   }
@@ -265,6 +407,7 @@ WavesReport waves_command(const WavesRequest& request) {
     for (const auto& cv : spec.curves)
       for (double y : cv.y)
         if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    if (report.plunge) hi = std::max(hi, PlungeReference::H_b_m);
     if (hi > lo) spec.y_range = std::array<double, 2>{lo - 0.05 * (hi - lo), hi + 0.3 * (hi - lo)};  // room for the legend
     if (report.breaking) {
       const double xb = report.gauges[*report.breaking].x_m;
@@ -275,6 +418,42 @@ WavesReport waves_command(const WavesRequest& request) {
       b.rgb = {110, 110, 110};
       b.dashed = true;
       spec.curves.push_back(std::move(b));
+    }
+    if (report.plunge) {
+      // the experiment's plunge point and breaker height, and the measured ones
+      const PlungeReport& p = *report.plunge;
+      const auto vertical = [&](const std::string& label, double x, std::array<unsigned char, 3> rgb) {
+        viz::Curve v;
+        v.label = label;
+        v.x = {x, x};
+        v.y = {lo, hi};
+        v.rgb = rgb;
+        v.dashed = true;
+        spec.curves.push_back(std::move(v));
+      };
+      const auto point = [&](const std::string& label, double x, double y, std::array<unsigned char, 3> rgb) {
+        viz::Curve v;
+        v.label = label;
+        v.x = {x - 0.04, x, x + 0.04};  // a short horizontal bar with markers
+        v.y = {y, y, y};
+        v.rgb = rgb;
+        v.points = true;
+        spec.curves.push_back(std::move(v));
+      };
+      char label[128];
+      std::snprintf(label, sizeof label, "x_p, experiment (%s): %.2f m", PlungeReference::source, PlungeReference::x_p_m);
+      vertical(label, PlungeReference::x_p_m, viz::palette(7));
+      std::snprintf(label, sizeof label, "H_b, experiment: %.3f m", PlungeReference::H_b_m);
+      point(label, PlungeReference::x_p_m, PlungeReference::H_b_m, viz::palette(7));
+      if (std::isfinite(p.x_p_m)) {
+        std::snprintf(label, sizeof label, "x_p, this run: %.3f m (%zu waves)", p.x_p_m, p.episodes.size());
+        vertical(label, p.x_p_m, viz::palette(5));
+        if (std::isfinite(p.H_b_m)) {  // at its gauge
+          const GaugeWaves& gb = report.gauges[*p.H_b_gauge];
+          std::snprintf(label, sizeof label, "H_b, this run: %.3f m (%s)", p.H_b_m, gb.gauge.c_str());
+          point(label, gb.x_m, p.H_b_m, viz::palette(5));
+        }
+      }
     }
     viz::plot_xy(out / "waves.png", spec);
     report.files.push_back(out / "waves.png");
@@ -300,6 +479,28 @@ WavesReport waves_command(const WavesRequest& request) {
       s << line;
     }
     if (!report.breaking) s << "no gauge has a median front angle above 60 deg (no breaking onset)\n";
+    if (report.plunge) {
+      const PlungeReport& p = *report.plunge;
+      std::snprintf(line, sizeof line, "plunge (breaking.csv): %zu overturning waves from t = %.4g s%s\n", p.episodes.size(), p.t_start_s,
+                    p.episodes.empty() ? ": no front face turned past vertical in the window (no x_p, H_b or touchdown)" : "");
+      s << line;
+    }
+    if (report.plunge && !report.plunge->episodes.empty()) {
+      const PlungeReport& p = *report.plunge;
+      using R = PlungeReference;
+      std::snprintf(line, sizeof line, "  x_p  = %.3f +- %.3f m   (experiment %.2f +- %.2f m; |error| %.3f m)\n", p.x_p_m, p.x_p_std_m,
+                    R::x_p_m, R::x_p_std_m, p.x_p_error_m);
+      s << line;
+      std::snprintf(line, sizeof line, "  H_b  = %.4f +- %.4f m at %s (experiment %.3f m; error %+.1f %%)\n", p.H_b_m, p.H_b_std_m,
+                    p.H_b_gauge ? report.gauges[*p.H_b_gauge].gauge.c_str() : "no gauge", R::H_b_m, 100 * p.H_b_error);
+      s << line;
+      std::snprintf(line, sizeof line, "  d_b  = %.4f +- %.4f m   (experiment %.3f m);  H_b/d_b = %.3f +- %.3f (experiment %.1f)\n", p.d_b_m,
+                    p.d_b_std_m, R::d_b_m, p.H_b_over_d_b, p.H_b_over_d_b_std, R::H_b_over_d_b);
+      s << line;
+      std::snprintf(line, sizeof line, "  jet touchdown x = %.3f +- %.3f m (%zu of %zu waves seen landing)\n", p.touchdown_x_m,
+                    p.touchdown_x_std_m, p.touchdowns, p.episodes.size());
+      s << line;
+    }
     report.summary = s.str();
   }
   return report;

@@ -4,21 +4,36 @@
 // trough envelopes, rms, mean period, the second-to-first harmonic ratio and the front angle;
 // and the breaking onset, the first gauge whose median front angle exceeds 60 degrees.
 //
+// Where the run has a breaking.csv ([breaking], analysis/overturn.hpp), the plunge: the
+// overturn episodes after the warm-up (one per wave, warm-up counted to the window's
+// offshore edge as for a gauge there), and over them
+//   x_p      the plunge point, the toe x of each episode's first overturned snapshot;
+//   x_td     where the jet touches down, the tip x of its last overturned snapshot;
+//   H_b      the largest mean zero up-crossing H of the gauges at or offshore of mean x_p
+//            (its scatter: that gauge's period-to-period std);
+//   d_b      the still depth at x_p, still_water_level - bed_z(x_p);
+// each with its std over the episodes, beside the SF05 experiment's values (Stansby & Feng
+// 2005: x_p = 4.95 +- 0.02 m, H_b = 0.169 m, d_b = 0.188 m, H_b/d_b = 0.9) and the errors
+// |x_p - 4.95| and H_b/0.169 - 1.
+//
 // Reads RUN/gauges.h5 and RUN/case.toml (the still-water level, gravity and the wavemaker's
 // period and target height). The primary series is eta = eta_kernel - still-water level; the
 // height of eta_top is reported alongside. Statistics are over t >= warmup_periods x T.
 //
 // Writes into OUT (default RUN/waves), each file through a temporary file and a rename:
 //   waves.csv   one row per gauge, sorted by x (columns below);
-//   waves.json  the same per gauge, the period, window, target height and `breaking`;
+//   waves.json  the same per gauge, the period, window, target height, `breaking` and
+//               `plunge` (null without breaking.csv);
 //   waves.png   H, set-up, crest and trough envelopes along x with the breaking x dashed,
-//               only where there is a display (otherwise a note in `notes` says how).
+//               the measured x_p and the experiment's x_p and H_b (with a plunge), only
+//               where there is a display (otherwise a note in `notes` says how).
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "analysis/overturn.hpp"
 #include "cases/case_config.hpp"
 
 namespace surfsph::app {
@@ -47,11 +62,37 @@ struct GaugeWaves {
   double a2_over_a1 = 0;          // second / first harmonic amplitude at 1/T
 };
 
+// The SF05 experiment's breaking point (Stansby & Feng 2005).
+struct PlungeReference {
+  static constexpr const char* source = "Stansby & Feng 2005";
+  static constexpr double x_p_m = 4.95, x_p_std_m = 0.02, H_b_m = 0.169, d_b_m = 0.188, H_b_over_d_b = 0.9;
+};
+
+// The plunge, from breaking.csv (NaN: not measurable; stds need two episodes).
+struct PlungeReport {
+  double t_start_s = 0;                             // episodes starting from here
+  std::vector<analysis::OverturnEpisode> episodes;  // after the warm-up, in time order
+  double x_p_m = 0, x_p_std_m = 0;
+  std::size_t touchdowns = 0;                       // episodes whose jet was seen landing
+  double touchdown_x_m = 0, touchdown_x_std_m = 0;
+  double touchdown_pocket_x_m = 0;                  // mean shoreward x of the pocket at touchdown
+  std::optional<std::size_t> H_b_gauge;             // index into WavesReport::gauges
+  double H_b_m = 0, H_b_std_m = 0;
+  double d_b_m = 0, d_b_std_m = 0;
+  double H_b_over_d_b = 0, H_b_over_d_b_std = 0;
+  double x_p_error_m = 0;                           // |x_p - 4.95|
+  double H_b_error = 0;                             // H_b / 0.169 - 1
+};
+
+// breaking.csv's rows. Throws cases::CaseError naming the file and line for a bad file.
+std::vector<analysis::OverturnSample> read_breaking_csv(const std::filesystem::path& file);
+
 struct WavesReport {
   std::vector<std::filesystem::path> files;  // written: waves.csv, waves.json (and waves.png)
   std::vector<GaugeWaves> gauges;            // sorted by x
   double period_s = 0, t_start_s = 0;
   std::optional<std::size_t> breaking;       // index into gauges
+  std::optional<PlungeReport> plunge;        // where the run has breaking.csv
   std::string summary;                       // the per-gauge table, for stdout (files not listed)
   std::vector<std::string> notes;            // for stderr (e.g. the PNG skipped without a display)
 };

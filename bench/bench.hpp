@@ -2,6 +2,7 @@
 // bench/: the `surfsph-bench` subcommands and what they share. Every subcommand prints a
 // report to stdout and writes no files (fuzz: scratch files in the temporary folder only).
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,30 @@ struct FuzzOptions {
   long show = -1, show_cli = -1;   // >= 0: print that one input and its verdict only
 };
 int fuzz(const FuzzOptions& o);
+
+// dissipation.cpp: a standing wave's loss per period against the analytic viscous rate,
+// per boundary treatment and term, at several resolutions (cases/standing_wave.toml).
+struct DissipationOptions {
+  std::string case_file = "cases/standing_wave.toml";
+  std::vector<double> dx{0.02, 0.01, 0.005};  // d/dx = 17, 34, 68
+  double periods = 10;
+  std::vector<std::string> variants;  // empty: all
+  int threads = 1;
+  std::vector<std::string> sets;      // applied over every variant
+};
+int dissipation(const DissipationOptions& o);
+// What one standing-wave run shows (NaN where not measurable).
+struct StandingWaveDecay {
+  double gamma = std::numeric_limits<double>::quiet_NaN();            // amplitude decay rate, 1/s
+  double loss_per_period = std::numeric_limits<double>::quiet_NaN();  // 1 - exp(-gamma T_linear)
+  double period = std::numeric_limits<double>::quiet_NaN();           // from the kinetic energy's maxima, s
+  double period_linear = 0;                                           // linear theory's, s
+  double energy_start = 0, energy_end = 0, energy_linear = 0;         // wave energy, J/m (linear: rho g a^2 L / 4)
+  double total_drift = std::numeric_limits<double>::quiet_NaN();      // (E_total(end) - E_total(0)) / energy_start
+  double noise = std::numeric_limits<double>::quiet_NaN();            // rms velocity off the mode's shape / (a omega), at the end
+};
+StandingWaveDecay standing_wave_decay(const app::RunResult& r, const sph::Particles& P, const cases::StandingWave& w, double rho0,
+                                      double g, double length);
 
 // `surfsph bench` (report.cpp): the dam break, the still tank and the flume at three
 // resolutions each, speed against error; OUT/results.json, OUT/speed_error.png, and each

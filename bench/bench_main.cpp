@@ -3,6 +3,7 @@
 //   surfsph-bench dambreak   [--case FILE] [--dx LIST] [--threads LIST] [--t-end T] [--max-evals N] [--quick]
 //   surfsph-bench terms      [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench still-tank [--case FILE] [--dx DX] [--t-end T] [--threads N]
+//   surfsph-bench dissipation [--case FILE] [--dx LIST] [--periods N] [--variants LIST] [--threads N] [--set K=V]
 //   surfsph-bench coupling   [--case FILE] [--dx DX] [--t-end T] [--interval S] [--fields LIST] [--threads N]
 //   surfsph-bench fuzz       [--count N] [--seed S] [--cases LIST] [--cli K] [--show I | --show-cli I]
 // Exit codes: 0 done (verdicts are printed, not returned), 2 bad input, 1 failure in a run.
@@ -50,6 +51,16 @@ void add_still_tank(CLI::App& cli, bench::StillTankOptions& o) {
   sc->add_option("--set", o.sets, "Override a case key: table.key=value (TOML value; repeatable), e.g. --set boundary.type='\"repulsive\"'");
 }
 
+void add_dissipation(CLI::App& cli, bench::DissipationOptions& o) {
+  CLI::App* sc = cli.add_subcommand("dissipation", "Standing wave: loss per period against the analytic viscous rate, per wall treatment and term");
+  sc->add_option("--case", o.case_file, "Case file (with [initial] type = \"standing_wave\")")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacings, m (comma-separated)")->delimiter(',')->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--periods", o.periods, "Simulated wave periods")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--variants", o.variants, "Variants to run (comma-separated; default all)")->delimiter(',');
+  sc->add_option("--threads", o.threads, "OpenMP threads")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--set", o.sets, "Override a case key over every variant: table.key=value (repeatable)");
+}
+
 void add_coupling(CLI::App& cli, bench::CouplingOptions& o) {
   CLI::App* sc = cli.add_subcommand("coupling", "Cost of projecting the whole tank onto a grid at spacing dx (and gauges) at 100 Hz");
   sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
@@ -82,6 +93,8 @@ int main(int argc, char** argv) {
   add_dambreak(cli, dambreak);
   add_terms(cli, terms);
   add_still_tank(cli, still);
+  bench::DissipationOptions dissipation;
+  add_dissipation(cli, dissipation);
   bench::CouplingOptions coupling;
   add_coupling(cli, coupling);
   bench::FuzzOptions fuzz;
@@ -91,6 +104,7 @@ int main(int argc, char** argv) {
     if (*cli.get_subcommand("terms")) return bench::terms(terms);
     if (*cli.get_subcommand("coupling")) return bench::coupling(coupling);
     if (*cli.get_subcommand("fuzz")) return bench::fuzz(fuzz);
+    if (*cli.get_subcommand("dissipation")) return bench::dissipation(dissipation);
     return bench::still_tank(still);
   });
 }

@@ -693,6 +693,9 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     s.delta = sp.in_range("delta", 0.0, 1.0, 0.1);
     s.shepard_period = static_cast<int>(sp.integer("shepard_period", 1, 100000, 30));
     s.xsph_eps = sp.in_range("xsph_epsilon", 0.0, 1.0, 0.0);
+    s.shifting = sp.choice("shifting", {"none", "sun2017"}, "none") == "sun2017" ? sph::ShiftingType::sun2017 : sph::ShiftingType::none;
+    if (s.shifting == sph::ShiftingType::sun2017) s.shifting_mach = sp.in_range("shifting_mach", 1e-3, 1.0, 0.1);
+    else if (sp.has("shifting_mach")) sp.fail("shifting_mach", "applies only with shifting = \"sun2017\"");
     sp.finish();
   }
   {
@@ -758,12 +761,65 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     o.finish();
   }
   {
+    // [breaking]: the overturn recorder (analysis/overturn.hpp); `window` turns it on
+    const bool given = top.has("breaking");
+    Section b = top.table("breaking");
+    BreakingConfig& br = c.breaking;
+    br.enabled = given;
+    const double swl = g.fluid.front().z1;  // the still-water level (set below as c.still_water_level)
+    if (given) {
+      if (!b.has("window")) b.fail("window", "missing: [x0, x1, z0, z1] (m), the region the recorder watches");
+      const auto w = b.numbers("window", 4);
+      if (!(w[1] > w[0]) || !(w[3] > w[2])) b.fail("window", "must be [x0, x1, z0, z1] with x1 > x0 and z1 > z0");
+      if (w[0] < -1e-12 || w[1] > g.tank_length + 1e-12 || w[2] < -1e-12 || w[3] > g.tank_height + 1e-12)
+        b.fail("window", "must lie within the tank [0, " + describe(g.tank_length) + "] x [0, " + describe(g.tank_height) + "]");
+      if (!(w[2] < swl && swl < w[3]))
+        b.fail("window", "must span the still-water level z = " + describe(swl) + " m (the water body is found from below it)");
+      br.window = {w[0], w[1], w[2], w[3]};
+    }
+    br.interval = b.in_range("interval", 0.0, c.t_end, std::min(0.01, c.t_end));
+    if (given && !(br.interval > 0)) b.fail("interval", "must be > 0");
+    br.cell = b.positive("cell", 1.5 * s.dx);
+    // finer than the particle spacing, still water itself shows empty cells (false pockets)
+    if (br.cell < s.dx - 1e-12) b.fail("cell", "must be at least sph.dx = " + describe(s.dx) + " m");
+    br.min_gap = static_cast<int>(b.integer("min_gap", 1, 1000, 2));
+    br.min_columns = static_cast<int>(b.integer("min_columns", 1, 100000, 2));
+    br.min_pocket = static_cast<int>(b.integer("min_pocket", 1, 1000000, 3));
+    if (given) {
+      const double nx = (br.window[1] - br.window[0]) / br.cell, nz = (br.window[3] - br.window[2]) / br.cell;
+      if (nx * nz > 1e7) b.fail("cell", "gives " + describe(std::ceil(nx) * std::ceil(nz)) + " cells in the window (at most 1e7)");
+      if (nx < br.min_columns + 1) b.fail("window", "narrower than min_columns + 1 cells of " + describe(br.cell) + " m");
+      if (nz < br.min_gap + 2) b.fail("window", "lower than min_gap + 2 cells of " + describe(br.cell) + " m");
+      check_output_count(b, "interval", br.interval, c.t_end);
+    }
+    b.finish();
+  }
+  {
     Section k = top.table("checkpoint");
     c.checkpoint.interval_steps = k.integer("interval_steps", 0, 1000000000L, 0);
     c.checkpoint.interval_minutes = k.in_range("interval_minutes", 0.0, 1e6, 10.0);
     k.finish();
   }
   c.still_water_level = g.fluid.front().z1;
+  {
+    Section in = top.table("initial");
+    if (in.choice("type", {"rest", "standing_wave"}, "rest") == "standing_wave") {
+      InitialConfig& ic = c.initial;
+      ic.standing_wave = true;
+      for (const auto& p : g.bed)
+        if (p[1] != g.bed.front()[1]) in.fail("type", "\"standing_wave\" needs a flat bed (geometry.bed)");
+      if (g.fluid.size() != 1 || g.fluid.front().x0 > 0 || g.fluid.front().x1 < g.tank_length)
+        in.fail("type", "\"standing_wave\" needs one fluid block over the whole tank length");
+      const double depth = g.fluid.front().z1 - g.bed.front()[1];
+      ic.mode = static_cast<int>(in.integer("mode", 1, 100, 1));
+      if (!in.has("amplitude")) in.fail("amplitude", "missing (the standing wave's amplitude a, m)");
+      ic.amplitude = in.in_range("amplitude", 1e-6, 0.5 * depth, std::nullopt);
+    } else {
+      for (const char* k : {"amplitude", "mode"})
+        if (in.has(k)) in.fail(k, "applies only with type = \"standing_wave\"");
+    }
+    in.finish();
+  }
   read_wavemaker(top, c);
   read_coupling(top, c);
   {

@@ -81,6 +81,26 @@ struct TurbulenceConfig {
   double transverse_factor = 1.4;  // k = f (<u'^2> + <w'^2>) / 2
 };
 
+// [initial]: the fluid's state when the clock starts (after any settling). "rest", or a
+// linear standing wave of the tank's mode `mode` (cases/standing_wave.hpp: flat surface,
+// the wave's velocity field), which needs a flat bed and one fluid block over the tank.
+struct InitialConfig {
+  bool standing_wave = false;
+  double amplitude = 0;  // a, m
+  int mode = 1;          // k = mode π / tank_length
+};
+
+// [breaking]: the overturn recorder (analysis/overturn.hpp), on where `window` is given:
+// every `interval` the fluid particles in the window are binned on cells of side `cell`
+// and the snapshot's overturn, enclosed pocket and crest go to breaking.csv.
+struct BreakingConfig {
+  bool enabled = false;
+  std::array<double, 4> window{0, 0, 0, 0};  // x0, x1, z0, z1, m
+  double interval = 0.01;                    // s
+  double cell = 0;                           // m (resolved: 1.5 dx by default)
+  int min_gap = 2, min_columns = 2, min_pocket = 3;
+};
+
 struct CaseConfig {
   std::filesystem::path file;
   std::string name;
@@ -99,6 +119,8 @@ struct CaseConfig {
   CheckpointConfig checkpoint;
   GuardConfig guard;
   TurbulenceConfig turbulence;
+  BreakingConfig breaking;
+  InitialConfig initial;
   double still_water_level = 0;        // z of the still free surface (top of the first fluid block)
   std::vector<std::string> overrides;  // --set keys applied over the file
   std::string effective_toml;          // the file with the overrides, as TOML

@@ -162,16 +162,24 @@ Scene build_scene(const CaseConfig& c) {
   }
   // A piston wavemaker: the left wall above the bed is the paddle (its particles move), and
   // the bed runs on behind it as far as the paddle retreats, so no fluid follows it into a gap.
+  // Dynamic walls lie behind x = 0 in layers; a repulsive paddle is the one line on x = 0, and
+  // the bed behind it continues that wall's own line (at z_bed0, spacing Δb).
   if (c.wavemaker.enabled) {
     const double z_bed0 = g.bed_z(0.0);
+    const double on_paddle = dynamic ? 0.0 : 0.25 * s.wall_spacing;  // x below this (and above the bed) moves
     for (std::size_t a = scene.fluid; a < P.size(); ++a)
-      if (P.x[a] < 0 && P.z[a] > z_bed0) P.moving[a] = 1;
-    const int n_back = static_cast<int>(std::ceil((g.paddle_reach + dx) / dx)) + layers;
-    for (int k = 0; k < layers; ++k)
-      for (int i = 0; i < n_back; ++i) {
-        const Vec up{0.0, 2.0 * (k + 0.5) * dx};  // the bed behind the paddle: mirrored across it
-        add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0}, &up);
-      }
+      if (P.x[a] < on_paddle && P.z[a] > z_bed0 + 1e-9) P.moving[a] = 1;
+    if (dynamic) {
+      const int n_back = static_cast<int>(std::ceil((g.paddle_reach + dx) / dx)) + layers;
+      for (int k = 0; k < layers; ++k)
+        for (int i = 0; i < n_back; ++i) {
+          const Vec up{0.0, 2.0 * (k + 0.5) * dx};  // the bed behind the paddle: mirrored across it
+          add_wall(-(i + 0.5) * dx, z_bed0 - (k + 0.5) * dx, {0.0, 1.0}, &up);
+        }
+    } else {
+      const int n_back = static_cast<int>(std::ceil((g.paddle_reach + 2.0 * dx) / s.wall_spacing));
+      for (int i = 1; i <= n_back; ++i) add_wall(-i * s.wall_spacing, z_bed0, {0.0, 1.0});
+    }
   }
   scene.walls = P.size() - scene.fluid;
 

@@ -68,7 +68,7 @@ std::vector<double> wall_loads(const std::vector<ProbeSpec>& probes, const sph::
       if (P.nx[b] * P.nx[b0] + P.nz[b] * P.nz[b0] < 0.99) continue;  // another wall's
       double load = 0;
       for (const sph::Self& self : selves)
-        load += P.m[self.a] * walls.push(self, self.x - P.x[b], self.z - P.z[b], P.nx[b], P.nz[b]);
+        load += P.m[self.a] * walls.push(self, self.x - P.x[b], self.z - P.z[b], P.nx[b], P.nz[b], P.u[b], P.w[b]);
       const double w = K.W(std::sqrt(d2(b, s)));
       LW += w * load / c.wall_spacing;
       W += w;

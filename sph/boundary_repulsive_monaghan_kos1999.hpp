@@ -112,12 +112,13 @@ struct BoundaryRepulsiveMonaghanKos1999 {
     return {true, qq, 0.5 * (1.0 + std::cos(std::numbers::pi * xi / spacing))};
   }
 
-  // The push on fluid particle s along the wall normal (nx, nz) of a wall particle at r_s - (rx, rz),
-  // m/s²; 0 outside its reach. Also what the wall carries: m_s times this, against n.
-  double push(const Self& s, double rx, double rz, double nx, double nz) const {
+  // The push on fluid particle s along the wall normal (nx, nz) of a wall particle at r_s - (rx, rz)
+  // moving at (ub, wb) (a paddle's; 0 for fixed walls), m/s²; 0 outside its reach. Also what
+  // the wall carries: m_s times this, against n. The approach speed is relative to the wall.
+  double push(const Self& s, double rx, double rz, double nx, double nz, double ub = 0.0, double wb = 0.0) const {
     const Reach r = reach(rx, rz, nx, nz);
     if (!r.in) return 0.0;
-    const double u_perp = s.u * nx + s.w * nz;  // walls are at rest
+    const double u_perp = (s.u - ub) * nx + (s.w - wb) * nz;
     const double eps_u = u_perp < 0.0 ? std::min(1.0, 20.0 * -u_perp * inv_c0) : 0.0;
     const double a_approach = eps_u * 0.01 * s.cs * s.cs / h;
     if (power == 0) return (a_rest + a_approach) * R_hat(r.q) * r.P;
@@ -139,7 +140,7 @@ struct BoundaryRepulsiveMonaghanKos1999 {
   template <class Viscosity>
   void fluid_side(const ParticleView& P, const Self& s, const Pair& q, Acc& acc, const Viscosity&) const {
     const double nx = P.nx[q.b], nz = P.nz[q.b];
-    const double f = push(s, q.rx, q.rz, nx, nz);
+    const double f = push(s, q.rx, q.rz, nx, nz, P.u[q.b], P.w[q.b]);
     acc.ax += f * nx;
     acc.az += f * nz;
   }

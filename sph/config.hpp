@@ -9,6 +9,7 @@ enum class KernelType { cubic, wendland };
 enum class ViscosityType { artificial, laminar, laminar_sps };
 enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
 enum class WallType { dynamic, repulsive, mdbc };
+enum class ShiftingType { none, sun2017 };
 // dynamic and mdbc walls share the layout: layers of fluid-like particles outside the fluid
 inline bool wall_layers_like_fluid(WallType w) { return w != WallType::repulsive; }
 
@@ -26,6 +27,8 @@ struct SolverConfig {
   double delta = 0.1;        // density diffusion coefficient
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off
+  ShiftingType shifting = ShiftingType::none;  // particle shifting once per step (shifting_sun2017.hpp)
+  double shifting_mach = 0.1;  // Ma in its coefficient CFL · Ma · (2h)²
   double wall_spacing = 0.005;  // Δb of repulsive walls
   int repulsive_power = 0;      // their resting profile: 0 Monaghan & Kos's R̂, n the inverse power q^-n - 1
   double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold

@@ -23,6 +23,9 @@ class Scheme {
   virtual void prepare_walls(Particles& P, const grid::CellList& cells) = 0;
   // Shepard density filter: rho_a <- Σ_b m_b W_ab / Σ_b V_b W_ab (fluid particles).
   virtual void shepard_filter(Particles& P, const grid::CellList& cells) = 0;
+  // Particle shifting (shifting_sun2017.hpp): moves the fluid particles by δr_a, with
+  // coefficient = CFL · Ma · (2h)² (m²); `cells` must be built on P's positions.
+  virtual void shift_particles(Particles& P, const grid::CellList& cells, double coefficient) = 0;
   // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2) over fluid
   // neighbours, with the kernel-gradient correction (vorticity_bonet_lok1999.hpp).
   virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;

@@ -4,6 +4,7 @@
 // viscosities x 3 diffusions x 2 XSPH). Each treatment's 36 instantiations are compiled in
 // their own file (scheme_<wall>.cpp), so that a parallel build shares them out.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <variant>
@@ -66,6 +67,11 @@ std::unique_ptr<Scheme> make_scheme_with(const SolverConfig& c, const Wall& wall
         if (!name_of(d).empty()) desc += ", " + name_of(d);
         if (c.density == DensityTreatment::shepard) desc += ", Shepard filter every " + std::to_string(c.shepard_period) + " steps";
         desc += ", " + name_of(wall);
+        if (c.shifting == ShiftingType::sun2017) {
+          char ma[32];
+          std::snprintf(ma, sizeof ma, "%g", c.shifting_mach);
+          desc += std::string(", particle shifting (Sun et al. 2017, Ma = ") + ma + ")";
+        }
         if (xsph_on) {
           desc += ", XSPH eps=" + std::to_string(c.xsph_eps);
           return std::make_unique<WcsphScheme<K, decltype(v), decltype(d), XsphMonaghan1989<K>, Wall>>(

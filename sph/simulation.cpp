@@ -29,6 +29,10 @@ const StepReport& Simulation::step() {
   cells_current_ = false;
   if (cfg_.density == DensityTreatment::shepard && steps_ % cfg_.shepard_period == 0)
     scheme_->shepard_filter(P_, current_cells());
+  if (cfg_.shifting == ShiftingType::sun2017) {
+    scheme_->shift_particles(P_, current_cells(), cfg_.cfl * cfg_.shifting_mach * 4.0 * cfg_.h * cfg_.h);
+    cells_current_ = false;
+  }
   check_particles();
   return report_;
 }

@@ -13,6 +13,7 @@
 #include "sph/neighbour_list.hpp"
 #include "sph/pressure_gradient.hpp"
 #include "sph/scheme.hpp"
+#include "sph/shifting_sun2017.hpp"
 #include "sph/vorticity_bonet_lok1999.hpp"
 
 namespace surfsph::sph {
@@ -22,7 +23,7 @@ class WcsphScheme final : public Scheme {
  public:
   WcsphScheme(const SolverConfig& cfg, Kernel k, Viscosity v, Diffusion d, Xsph x, Wall wall, std::string desc)
       : kernel_(k), visc_(v), diff_(d), xsph_(x), wall_(wall), eos_(cfg.rho0, cfg.c0, cfg.gamma),
-        h_(cfg.h), eta2_(0.01 * cfg.h * cfg.h), r2_max_(k.support() * k.support()), g_(cfg.g), desc_(std::move(desc)) {}
+        h_(cfg.h), dx_(cfg.dx), eta2_(0.01 * cfg.h * cfg.h), r2_max_(k.support() * k.support()), g_(cfg.g), desc_(std::move(desc)) {}
 
   double support() const override { return kernel_.support(); }
   bool wall_density_evolves() const override { return Wall::wall_density_evolves; }
@@ -107,6 +108,33 @@ class WcsphScheme final : public Scheme {
       filtered_[a] = num / den;
     }
     P.rho.swap(filtered_);
+  }
+
+  // Every shift from the same positions first, then the moves: the result does not depend on
+  // the particle order or the thread count.
+  void shift_particles(Particles& P, const grid::CellList& cells, double coefficient) override {
+    const int n = static_cast<int>(P.size());
+    shift_x_.assign(n, 0.0);
+    shift_z_.assign(n, 0.0);
+    const double radius = kernel_.support();
+    const ShiftingSun2017 shifting{coefficient, 1.0 / kernel_.W(dx_)};
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      if (P.kind[a] != Kind::fluid) continue;
+      ShiftingSun2017::Sums sums;
+      cells.for_each_neighbour(P.x[a], P.z[a], radius, P.x, P.z, a, [&](int b, double rx, double rz, double r2) {
+        const Kind kb = P.kind[b];
+        if (kb == Kind::lost || (kb == Kind::wall && !Wall::walls_in_shepard)) return;  // walls without volume
+        const double r = std::sqrt(r2);
+        sums.add(P.m[b] / P.rho[b], kernel_.W(r), kernel_.grad_factor(r), rx, rz, shifting.inv_w_dx);
+      });
+      shifting.shift(sums, shift_x_[a], shift_z_[a]);
+    }
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      P.x[a] += shift_x_[a];
+      P.z[a] += shift_z_[a];
+    }
   }
 
   void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) override {
@@ -373,9 +401,9 @@ class WcsphScheme final : public Scheme {
   Xsph xsph_;
   Wall wall_;
   TaitEos eos_;
-  double h_, eta2_, r2_max_, g_;
+  double h_, dx_, eta2_, r2_max_, g_;
   std::string desc_;
-  std::vector<double> p_, prho2_, cs_, filtered_;
+  std::vector<double> p_, prho2_, cs_, filtered_, shift_x_, shift_z_;
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)

@@ -31,10 +31,12 @@ const std::string kCase = surfsph::testing::source_path("cases/dambreak_lobovsky
 // 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a
 // multiple of the re-sorting period, 20), a grid series beside the .vti files, and the online
 // phase statistics of the grid over a nominal 0.05 s period (their sums go into checkpoints),
-// and laminar + SPS viscosity, whose stress lags one evaluation and so is state a restart needs
+// and laminar + SPS viscosity, whose stress lags one evaluation and so is state a restart needs;
+// the overturn recorder over the whole tank (breaking.csv, its rows in the checkpoint)
 const std::string kSets =
     " --set sph.dx=0.02 --set sph.viscosity='\"laminar+sps\"' --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
-    " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1";
+    " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1"
+    " --set 'breaking.window=[0.0, 1.61, 0.0, 0.6]' --set breaking.interval=0.005";
 
 using Result = surfsph::testing::ProgramResult;
 
@@ -129,8 +131,10 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
       EXPECT_EQ(differ, 0u) << h5 << " " << path;
     }
   }
-  for (const char* f : {"diagnostics.csv", "front.csv", "pressure.csv", "lost.csv", "particles.pvd", "grid.pvd", "turbulence.pvd"})
+  for (const char* f : {"diagnostics.csv", "front.csv", "pressure.csv", "lost.csv", "breaking.csv", "particles.pvd", "grid.pvd", "turbulence.pvd"})
     EXPECT_EQ(read_text(a / f), read_text(b / f)) << f;
+  const std::string breaking = read_text(a / "breaking.csv");
+  EXPECT_NEAR(double(std::count(breaking.begin(), breaking.end(), '\n')), 61.5, 0.5) << "the header and a row every 5 ms to 0.3 s";
   EXPECT_GT(read_text(a / "pressure.csv").size(), 10000u) << "the case's wall pressure probes";
   for (const char* dir : {"particles", "grid", "turbulence"}) {
     int files = 0;

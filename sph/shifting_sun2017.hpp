@@ -1,0 +1,59 @@
+#pragma once
+// Particle shifting of the δ⁺-SPH scheme (Sun, Colagrossi, Marrone & Zhang 2017, Comput.
+// Methods Appl. Mech. Engrg. 315), applied to the fluid's positions once per step:
+//   δr_a = −CFL · Ma · (2h)² Σ_b [1 + R (W_ab / W(dx))^n] ∇_a W_ab V_b,   R = 0.2, n = 4,
+// V_b = m_b/ρ_b, over fluid and (dynamic) wall neighbours. It moves particles from crowded to
+// sparse places, which removes the clumps and voids that a Lagrangian lattice grows under
+// shear; the W^n term is Monaghan's (2000) anti-clumping weight.
+// The free surface: shifting must not move particles across it. With B_a = Σ_b V_b (r_b − r_a) ⊗
+// ∇_a W_ab and λ_a its smaller eigenvalue (1 inside a full support, about 0.5 at the surface),
+//   λ_a < 0.4:          no shift (the surface itself and spray);
+//   0.4 ≤ λ_a ≤ 0.75:    the tangential part, (I − n n) δr_a, n = −∇C/|∇C| the outward normal,
+//                        ∇C_a = Σ_b V_b ∇_a W_ab;
+//   λ_a > 0.75:          the whole δr_a
+// (the thresholds of Sun et al. 2017 and PySPH's δ⁺ scheme). The particles' velocity and
+// density are not corrected for the move (as in Sun et al. 2017 and DualSPHysics).
+#include <algorithm>
+#include <cmath>
+
+namespace surfsph::sph {
+
+struct ShiftingSun2017 {
+  static constexpr double R = 0.2;
+  static constexpr int n = 4;
+  static constexpr double lambda_surface = 0.4, lambda_interior = 0.75;
+  double coefficient;  // CFL · Ma · (2h)², m²
+  double inv_w_dx;     // 1 / W(dx)
+
+  // The sums of one particle over its neighbours.
+  struct Sums {
+    double sx = 0, sz = 0;             // Σ [1 + R (W/W(dx))^n] V_b ∇W
+    double cx = 0, cz = 0;             // ∇C = Σ V_b ∇W
+    double bxx = 0, bxz = 0, bzz = 0;  // B (symmetric: r_ab ⊗ r_ab F)
+    void add(double vol, double W, double F, double rx, double rz, double inv_w_dx) {
+      const double q = W * inv_w_dx, q2 = q * q, weight = 1.0 + R * q2 * q2;
+      const double gx = rx * F * vol, gz = rz * F * vol;  // V_b ∇_a W_ab
+      sx += weight * gx; sz += weight * gz;
+      cx += gx; cz += gz;
+      bxx -= rx * gx; bxz -= rx * gz; bzz -= rz * gz;
+    }
+  };
+
+  // The shift of a particle from its sums.
+  void shift(const Sums& s, double& dx, double& dz) const {
+    const double tr = 0.5 * (s.bxx + s.bzz), det = s.bxx * s.bzz - s.bxz * s.bxz;
+    const double lambda = tr - std::sqrt(std::max(0.0, tr * tr - det));
+    dx = dz = 0.0;
+    if (!(lambda >= lambda_surface)) return;
+    dx = -coefficient * s.sx;
+    dz = -coefficient * s.sz;
+    if (lambda > lambda_interior) return;
+    const double c = std::hypot(s.cx, s.cz);
+    if (!(c > 0)) return;
+    const double nx = -s.cx / c, nz = -s.cz / c, dn = dx * nx + dz * nz;
+    dx -= dn * nx;
+    dz -= dn * nz;
+  }
+};
+
+}  // namespace surfsph::sph

@@ -1,0 +1,191 @@
+// The dissipation test's pieces (issue 23 §2): the standing wave's initial state against
+// linear theory, the decay measurement on a signal of known decay, a coarse run of the
+// benchmark, particle shifting (sph/shifting_sun2017.hpp) and the repulsive paddle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "app/case_run.hpp"
+#include "bench/bench.hpp"
+#include "cases/geometry.hpp"
+#include "sph/kernels.hpp"
+#include "sph/scheme.hpp"
+#include "testing.hpp"
+
+using namespace surfsph;
+
+namespace {
+
+app::RunResult run(const cases::CaseConfig& c, const sph::Particles** end = nullptr, std::unique_ptr<app::CaseRun>* keep = nullptr) {
+  auto r = std::make_unique<app::CaseRun>(c, app::RunOptions{.threads = 2, .progress = false});
+  app::RunResult res = r->run();
+  if (end && keep) {
+    *keep = std::move(r);
+    *end = &(*keep)->simulation().particles();
+  }
+  return res;
+}
+
+}  // namespace
+
+// ω² = g k tanh kd for the shipped tank; at t = 0 the wave's energy, ρ g a² L / 4, is all
+// kinetic; a quarter period later it is nearly all potential.
+TEST(StandingWave, StartsWithTheLinearWavesEnergyAndTurnsItPotential) {
+  cases::CaseConfig c = surfsph::testing::load_project_case("standing_wave.toml", {"sph.dx=0.02", "time.settle=0.3", "time.t_end=0.45",
+                                                                          "output.diagnostics_interval=0.01"});
+  const cases::StandingWave w = app::standing_wave(c);
+  EXPECT_NEAR(w.k, std::numbers::pi / 1.42, 1e-12);
+  EXPECT_NEAR(w.omega * w.omega, 9.81 * w.k * std::tanh(w.k * 0.34), 1e-9);
+  const app::RunResult r = run(c);
+  ASSERT_TRUE(r.completed()) << r.status;
+  const double e_lin = 1000.0 * 9.81 * 0.017 * 0.017 * 1.42 / 4.0;
+  EXPECT_NEAR(r.diagnostics.front().d.kinetic / e_lin, 1.0, 0.01);
+  double k_quarter = 1e30;  // around a quarter period (the coarse wave runs 8 % fast)
+  for (const auto& row : r.diagnostics)
+    if (row.t > 0.15 * w.period() && row.t < 0.35 * w.period()) k_quarter = std::min(k_quarter, row.d.kinetic);
+  EXPECT_LT(k_quarter / e_lin, 0.5);
+}
+
+// A kinetic energy K(t) = E e^{-2γt} cos²(ωt) + a noise floor, sampled like the diagnostics:
+// the measurement gives back γ and the period.
+TEST(StandingWave, DecayMeasurementRecoversAKnownRateAndPeriod) {
+  const cases::StandingWave w = cases::StandingWave::make(0.017, 1, 1.42, 0.34, 0.0, 9.81);
+  const double gamma = 0.05, T = w.period(), E = 1000.0 * 9.81 * w.a * w.a * 1.42 / 4.0;
+  app::RunResult r;
+  for (int i = 0; i <= 800; ++i) {
+    app::DiagnosticsRow row{};
+    row.t = i * T / 80.0;
+    const double c = std::cos(w.omega * row.t), s = std::sin(w.omega * row.t), decay = std::exp(-2 * gamma * row.t);
+    row.d.kinetic = E * decay * c * c + 1e-4 * E;
+    row.d.potential = 800.0 + E * decay * s * s;
+    r.diagnostics.push_back(row);
+  }
+  sph::Particles P;  // no particles: no noise figure
+  const bench::StandingWaveDecay d = bench::standing_wave_decay(r, P, w, 1000.0, 9.81, 1.42);
+  EXPECT_NEAR(d.gamma, gamma, 0.002);
+  EXPECT_NEAR(d.period / T, 1.0, 0.002);
+  EXPECT_NEAR(d.loss_per_period, 1 - std::exp(-gamma * T), 0.003);
+  EXPECT_NEAR(d.energy_start / d.energy_linear, 1.0, 1e-3);
+}
+
+// The benchmark's coarse row (d/dx = 17, two periods) with the flume's scheme: the period
+// within 10 % of linear theory and a loss per period far above the viscous one but bounded
+// (today 13 % per period: what the flume's wave loses at this resolution, docs/validation).
+TEST(StandingWave, CoarseFlumeSchemeLossAndPeriod) {
+  cases::CaseConfig c = surfsph::testing::load_project_case("standing_wave.toml", {"sph.dx=0.02", "time.settle=0.5"});
+  const cases::StandingWave w = app::standing_wave(c);
+  c.t_end = 2 * w.period();
+  c.output.particles = false;
+  c.coupling.gauges.gauges.clear();
+  c.output.diagnostics_interval = w.period() / 80;
+  std::unique_ptr<app::CaseRun> keep;
+  const sph::Particles* P = nullptr;
+  const app::RunResult r = run(c, &P, &keep);
+  ASSERT_TRUE(r.completed()) << r.status;
+  const bench::StandingWaveDecay d = bench::standing_wave_decay(r, *P, w, 1000.0, 9.81, 1.42);
+  std::printf("  d/dx = 17: loss %.3f per period, T/T_lin - 1 = %.4f, noise %.3f\n", d.loss_per_period, d.period / w.period() - 1, d.noise);
+  EXPECT_NEAR(d.period / w.period(), 1.0, 0.1);
+  EXPECT_GT(d.loss_per_period, 1 - std::exp(-w.decay_interior(1e-6) * w.period()));
+  EXPECT_LT(d.loss_per_period, 0.2);
+}
+
+// Shifting moves a disordered lattice towards uniform particle concentration, and leaves the
+// free surface where it is (no shift across it).
+TEST(Shifting, RegularisesADisorderedLatticeAndKeepsTheSurface) {
+  cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml", {"sph.dx=0.02", "sph.shifting=\"sun2017\"", "sph.kernel=\"wendland\""});
+  cases::Scene scene = cases::build_scene(c);
+  sph::Particles& P = scene.particles;
+  const double dx = c.solver.dx;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> jitter(-0.15 * dx, 0.15 * dx);
+  double top = 0;
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) top = std::max(top, P.z[a]);
+  std::vector<std::size_t> surface;
+  for (std::size_t a = 0; a < P.size(); ++a) {
+    if (P.kind[a] != sph::Kind::fluid) continue;
+    if (P.z[a] > top - 0.5 * dx) { surface.push_back(a); continue; }  // the top row stays on its line
+    P.x[a] += jitter(gen);
+    P.z[a] += jitter(gen);
+  }
+  auto scheme = sph::make_scheme(c.solver);
+  const sph::Wendland K(c.solver.h);
+  // spread of the kernel sum over the interior (away from walls and surface)
+  auto spread = [&]() {
+    grid::CellList cells(scene.box, scheme->support(), 1);
+    std::vector<std::uint8_t> skip(P.size(), 0);
+    cells.build(P.x, P.z, skip);
+    double s = 0, s2 = 0;
+    int n = 0;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+      if (P.kind[a] != sph::Kind::fluid || P.z[a] < 0.1 || P.z[a] > top - 0.1 || P.x[a] < 0.1 || P.x[a] > 0.9) continue;
+      double sum = P.m[a] / P.rho[a] * K.W(0);
+      cells.for_each_neighbour(P.x[a], P.z[a], scheme->support(), P.x, P.z, int(a),
+                               [&](int b, double, double, double r2) { sum += P.m[b] / P.rho[b] * K.W(std::sqrt(r2)); });
+      s += sum; s2 += sum * sum; ++n;
+    }
+    return std::sqrt(s2 / n - (s / n) * (s / n));
+  };
+  const double before = spread();
+  std::vector<double> z_surface;
+  for (std::size_t a : surface) z_surface.push_back(P.z[a]);
+  const std::vector<double> x_start = P.x, z_start = P.z;
+  for (int k = 0; k < 100; ++k) {
+    grid::CellList cells(scene.box, scheme->support(), 1);
+    std::vector<std::uint8_t> skip(P.size(), 0);
+    cells.build(P.x, P.z, skip);
+    scheme->shift_particles(P, cells, 0.3 * 0.1 * 4 * c.solver.h * c.solver.h);
+  }
+  const double after = spread();
+  std::printf("  kernel-sum spread over the interior: %.4f -> %.4f\n", before, after);
+  EXPECT_LT(after, 0.5 * before);
+  double worst = 0, moved = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < surface.size(); ++i) worst = std::max(worst, std::abs(P.z[surface[i]] - z_surface[i]));
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid && P.z[a] < top - 2 * dx) moved += std::hypot(P.x[a] - x_start[a], P.z[a] - z_start[a]), ++n;
+  moved /= n;
+  std::printf("  interior particles moved %.4f dx on average, the surface row %.4f dx off its line at most\n", moved / dx, worst / dx);
+  EXPECT_LT(worst, 0.25 * moved);  // the surface row moves along the surface, not off it
+}
+
+// A repulsive paddle is the wall line on x = 0: its particles move, and the water stays in
+// front of them (the case once ran to the end with the paddle still and no wave).
+TEST(Wavemaker, RepulsivePaddleMovesAndPushesTheWater) {
+  cases::CaseConfig c = surfsph::testing::load_project_case(
+      "sf05.toml", {"sph.dx=0.02", "boundary.type=\"repulsive\"", "time.settle=0.2", "time.t_end=3.0",
+                    "wavemaker.ramp_periods=0.5"});
+  c.output.particles = false;
+  c.coupling.grid.enabled = false;
+  c.coupling.gauges.gauges.clear();
+  c.breaking.enabled = false;
+  const cases::Scene scene = cases::build_scene(c);
+  std::size_t moving = 0;
+  for (std::size_t a = 0; a < scene.particles.size(); ++a)
+    if (scene.particles.moving[a]) {
+      ++moving;
+      EXPECT_NEAR(scene.particles.x[a], 0.0, 1e-12);
+      EXPECT_GT(scene.particles.z[a], 0.0);
+    }
+  EXPECT_GE(moving, std::size_t(0.6 / c.solver.wall_spacing) - 1);
+  // run to the paddle's first forward excursion (the ramp shortened to half a period)
+  const sph::PistonMotion m = sph::PistonMotion::make(c.wavemaker.period, c.wavemaker.height, c.wavemaker.depth, 9.81,
+                                                      c.wavemaker.second_order, c.wavemaker.ramp_periods);
+  double t_star = 0.2;
+  for (double t = 0.2; t <= c.wavemaker.period; t += 0.01)
+    if (m.position(t) > m.position(t_star)) t_star = t;
+  c.t_end = t_star;
+  std::unique_ptr<app::CaseRun> keep;
+  const sph::Particles* P = nullptr;
+  const app::RunResult r = run(c, &P, &keep);
+  ASSERT_TRUE(r.completed()) << r.status;
+  EXPECT_EQ(r.lost, 0u);
+  double x_min = 1e30;
+  for (std::size_t a = 0; a < P->size(); ++a)
+    if (P->kind[a] == sph::Kind::fluid) x_min = std::min(x_min, P->x[a]);
+  std::printf("  t = %.2f s: paddle at x = %.4f m, the rearmost fluid at %.4f m\n", t_star, m.position(t_star), x_min);
+  EXPECT_GT(m.position(t_star), 3 * c.solver.dx);  // well past the first lattice row (dx/2)
+  EXPECT_GT(x_min, m.position(t_star));
+}
