@@ -42,10 +42,13 @@ StandingWaveDecay standing_wave_decay(const app::RunResult& r, const sph::Partic
   // kinetic-energy maxima (two per period, where the surface is flat and the wave's energy
   // is all kinetic): parabolic through each local maximum and its neighbours, kept at least
   // a quarter period apart (noise makes small local maxima)
+  // a maximum must also lie above the mean kinetic energy: the wiggles near the minima do not
+  double k_mean = 0;
+  for (const app::DiagnosticsRow& row : rows) k_mean += row.d.kinetic / double(rows.size());
   std::vector<double> t_peak, k_peak;
   for (std::size_t i = 1; i + 1 < rows.size(); ++i) {
     const double k0 = rows[i - 1].d.kinetic, k1 = rows[i].d.kinetic, k2 = rows[i + 1].d.kinetic;
-    if (!(k1 > k0 && k1 >= k2)) continue;
+    if (!(k1 > k0 && k1 >= k2 && k1 > k_mean)) continue;
     const double h = 0.5 * (rows[i + 1].t - rows[i - 1].t), den = k0 - 2 * k1 + k2;
     const double off = den != 0 ? 0.5 * (k0 - k2) / den : 0.0;  // in units of h, within [-1/2, 1/2]
     const double t = rows[i].t + off * h, k = k1 - 0.25 * (k0 - k2) * off;
