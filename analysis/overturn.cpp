@@ -176,8 +176,13 @@ std::vector<OverturnEpisode> overturn_episodes(const std::vector<OverturnSample>
     if (s[i].o.overturned() && (first.empty() || s[i].t - s[first.back()].t >= 0.5 * period)) first.push_back(i);
   std::vector<OverturnEpisode> out;
   for (std::size_t e = 0; e < first.size(); ++e) {
-    const std::size_t i0 = first[e], end = e + 1 < first.size() ? first[e + 1] : s.size();
+    const std::size_t i0 = first[e];
     if (s[i0].t < t_start) continue;
+    // the episode's wave: up to the next episode, and no longer than a period (a pocket a
+    // later wave leaves is not this jet's touchdown)
+    std::size_t end = e + 1 < first.size() ? first[e + 1] : s.size();
+    for (std::size_t i = i0; i < end; ++i)
+      if (s[i].t >= s[i0].t + period) { end = i; break; }
     OverturnEpisode ep;
     ep.t_start = s[i0].t;
     ep.x_p = s[i0].o.toe_x;

@@ -34,8 +34,8 @@
 // an overturn at least half a wave period after the previous episode's start (so a jet's
 // splash-up re-plunging within the same wave does not start another); its plunge point x_p
 // is the toe x at that first snapshot. Touchdown: the first later snapshot, before the next
-// episode starts, with no overturn and an enclosed pocket of at least min_pocket cells whose
-// shoreward column lies shoreward of x_p; x_touchdown is the tip x of the last overturned
+// episode starts and within one period of this one's start, with no overturn and an
+// enclosed pocket of at least min_pocket cells whose shoreward column lies shoreward of x_p; x_touchdown is the tip x of the last overturned
 // snapshot before it (where the jet was last seen in the air), and the pocket's shoreward x
 // at touchdown is kept beside it. An episode whose overturn starts before t_start is
 // dropped (its first snapshot would not be its start).
@@ -56,7 +56,7 @@ inline constexpr const char* kOverturnDefinition =
     "non-ground cells 4-connected to the window's top row; a column is overhung where >= min_gap exterior-air cells lie directly "
     "under a main-body cell; overturn = >= min_columns adjacent overhung columns (longest run): toe = its offshore column, tip = its "
     "shoreward column. Episode: first overturned snapshot >= T/2 after the previous episode's start; x_p = its toe x. Touchdown: "
-    "first later snapshot with no overturn and an enclosed air pocket (>= min_pocket cells, not 4-connected to the top) shoreward "
+    "first later snapshot (within the period) with no overturn and an enclosed air pocket (>= min_pocket cells, not 4-connected to the top) shoreward "
     "of x_p; x_touchdown = the tip x of the last overturned snapshot before it";
 
 struct OverturnOptions {

@@ -59,9 +59,11 @@ StandingWaveDecay standing_wave_decay(const app::RunResult& r, const sph::Partic
     t_peak.push_back(t);
     k_peak.push_back(k);
   }
-  // the start (a maximum by construction) and the maxima after it
-  t_peak.insert(t_peak.begin(), rows.front().t);
-  k_peak.insert(k_peak.begin(), rows.front().d.kinetic);
+  // the start is a maximum by construction (unless the first one found is it)
+  if (t_peak.empty() || t_peak.front() - rows.front().t > 0.25 * T_lin) {
+    t_peak.insert(t_peak.begin(), rows.front().t);
+    k_peak.insert(k_peak.begin(), rows.front().d.kinetic);
+  }
   if (t_peak.size() >= 3) {
     s.period = 2.0 * (t_peak.back() - t_peak.front()) / double(t_peak.size() - 1);
     // amplitude ~ sqrt(KE at its maxima): gamma = -1/2 d ln KE_max / dt, least squares
