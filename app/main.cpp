@@ -56,6 +56,7 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
               e.force_evaluations);
   std::printf("                 about %.3g s of wall time at %.2g force evaluations/s (2 cores, this scheme)\n", e.wall_s, e.rate);
   for (const std::string& w : cases::lattice_warnings(c)) std::printf("  warning        %s\n", w.c_str());
+  for (const std::string& w : cases::wall_warnings(c)) std::printf("  warning        %s\n", w.c_str());
   if (c.wavemaker.enabled) {
     const cases::WavemakerConfig& w = c.wavemaker;
     const double k = sph::wavenumber(w.period, w.depth, c.solver.g);
@@ -149,6 +150,7 @@ int cmd_run(const std::string& file, std::string out, int threads, const std::ve
   else
     std::fprintf(stderr, "[surfsph] running %s -> %s\n", c.name.c_str(), out.c_str());
   for (const std::string& w : cases::lattice_warnings(c)) std::fprintf(stderr, "[surfsph] warning: %s\n", w.c_str());
+  for (const std::string& w : cases::wall_warnings(c)) std::fprintf(stderr, "[surfsph] warning: %s\n", w.c_str());
   app::CaseRun run(std::move(c), opt);
   const app::RunResult r = run.run();
   std::printf("%s: %lld steps in %.2f s (%.3g force evaluations/s, %d threads), mass drift %.2e, energy drift %.3e, %zu particles lost\n",

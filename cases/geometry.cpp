@@ -223,4 +223,21 @@ std::vector<std::string> lattice_warnings(const CaseConfig& c) {
   return w;
 }
 
+std::vector<std::string> wall_warnings(const CaseConfig& c) {
+  std::vector<std::string> w;
+  const sph::SolverConfig& s = c.solver;
+  if (!sph::wall_layers_like_fluid(s.wall)) return w;
+  // the fluid's first row, dx/2 from the wall line, sees wall rows at dx, 2 dx, ...: beyond the
+  // last one its support holds nothing, and the wall pushes less than the fluid it replaces
+  const double support = 2.0 * s.h, reach = (c.geometry.wall_layers + 1) * s.dx;
+  if (reach >= support - 1e-9 * s.dx) return w;
+  char msg[320];
+  std::snprintf(msg, sizeof msg,
+                "boundary.layers = %d: the wall is thinner than the kernel's support (2h = %.3g dx): the fluid next to it sees "
+                "a truncated wall and can leak through it; use layers >= %d",
+                c.geometry.wall_layers, support / s.dx, static_cast<int>(std::ceil(support / s.dx - 1.0 - 1e-9)));
+  w.push_back(msg);
+  return w;
+}
+
 }  // namespace surfsph::cases

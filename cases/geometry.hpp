@@ -22,6 +22,9 @@ Scene build_scene(const CaseConfig& c);
 // stops short of the block's edge (a still-water level lower than the block's top, a gap at
 // a wall the water then runs into). One message per side, naming the block.
 std::vector<std::string> lattice_warnings(const CaseConfig& c);
+// Dynamic and mDBC walls fewer layers thick than the kernel's support reaches from the
+// fluid's first row: the wall under-supports the fluid next to it (`check` and `run` warn).
+std::vector<std::string> wall_warnings(const CaseConfig& c);
 
 // Fluid particles that are outside the tank (beyond a wall or under the bed).
 std::size_t count_outside_tank(const sph::Particles& P, const Geometry& g);

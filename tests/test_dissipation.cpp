@@ -189,3 +189,15 @@ TEST(Wavemaker, RepulsivePaddleMovesAndPushesTheWater) {
   EXPECT_GT(m.position(t_star), 3 * c.solver.dx);  // well past the first lattice row (dx/2)
   EXPECT_GT(x_min, m.position(t_star));
 }
+
+// Dynamic and mDBC walls as thick as the kernel's reach from the fluid's first row pass; a
+// thinner one is named with the layers it needs (h = 1.72 dx: 2h = 3.44 dx, so 3 layers).
+TEST(Walls, ThinnerThanTheKernelSupportIsWarned) {
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml")).empty());  // h = 1.3 dx, 2 layers
+  const auto w = cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58"}));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("boundary.layers = 2"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("use layers >= 3"), std::string::npos) << w[0];
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58", "boundary.layers=3"})).empty());
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58", "boundary.type=\"repulsive\""})).empty());
+}
