@@ -171,9 +171,18 @@ std::vector<OverturnEpisode> overturn_episodes(const std::vector<OverturnSample>
       throw std::invalid_argument("overturn_episodes: t is not increasing at sample " + std::to_string(i) + " (t = " + std::to_string(s[i].t) + " s)");
   // the episodes' first snapshots, over the whole series (an overturn going on at t_start
   // belongs to an episode that started before it)
+  // One plunge per wave period: windows of one period from a quarter period before the first
+  // overturn; the first overturn in a window starts its episode (a bore overturning again
+  // further up the beach, later in the same period, does not start another).
   std::vector<std::size_t> first;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (s[i].o.overturned() && (first.empty() || s[i].t - s[first.back()].t >= 0.5 * period)) first.push_back(i);
+  double t_window = 0;
+  long window = -1;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!s[i].o.overturned()) continue;
+    if (first.empty()) t_window = s[i].t - 0.25 * period;
+    const long k = static_cast<long>(std::floor((s[i].t - t_window) / period));
+    if (k != window) first.push_back(i), window = k;
+  }
   std::vector<OverturnEpisode> out;
   for (std::size_t e = 0; e < first.size(); ++e) {
     const std::size_t i0 = first[e];

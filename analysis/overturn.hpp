@@ -30,10 +30,11 @@
 //     column). Once the jet lands, the air under it is such a pocket.
 //  8. Crest: the highest particle of the main body.
 //
-// Episodes, one per wave (overturn_episodes): an episode starts at the first snapshot with
-// an overturn at least half a wave period after the previous episode's start (so a jet's
-// splash-up re-plunging within the same wave does not start another); its plunge point x_p
-// is the toe x at that first snapshot. Touchdown: the first later snapshot, before the next
+// Episodes, one per wave (overturn_episodes): the series is cut into windows of one wave
+// period starting a quarter period before its first overturn; the first overturned snapshot
+// of a window starts an episode (so a jet's splash-up re-plunging, or the bore overturning
+// again further up the beach, later in the same period does not start another); its plunge
+// point x_p is the toe x at that first snapshot. Touchdown: the first later snapshot, before the next
 // episode starts and within one period of this one's start, with no overturn and an
 // enclosed pocket of at least min_pocket cells whose shoreward column lies shoreward of x_p; x_touchdown is the tip x of the last overturned
 // snapshot before it (where the jet was last seen in the air), and the pocket's shoreward x
@@ -55,7 +56,7 @@ inline constexpr const char* kOverturnDefinition =
     "cell of each column below still-water level; ground = cells below a column's lowest main-body cell; exterior air = non-main-body, "
     "non-ground cells 4-connected to the window's top row; a column is overhung where >= min_gap exterior-air cells lie directly "
     "under a main-body cell; overturn = >= min_columns adjacent overhung columns (longest run): toe = its offshore column, tip = its "
-    "shoreward column. Episode: first overturned snapshot >= T/2 after the previous episode's start; x_p = its toe x. Touchdown: "
+    "shoreward column. Episode: the first overturned snapshot of each wave period (windows from T/4 before the first overturn); x_p = its toe x. Touchdown: "
     "first later snapshot (within the period) with no overturn and an enclosed air pocket (>= min_pocket cells, not 4-connected to the top) shoreward "
     "of x_p; x_touchdown = the tip x of the last overturned snapshot before it";
 

@@ -454,3 +454,26 @@ TEST(WavesCommand, PlungePointAndBreakerHeightFromBreakingCsv) {
 
 }  // namespace
 }  // namespace surfsph::analysis
+
+namespace surfsph::analysis {
+
+// A bore overturning again up the beach more than half a period after the plunge, but in the
+// same wave's period, does not count as the next wave's plunge (the 10 mm flume's inner surf
+// zone does this every wave): period 2 s, plunges at 1.0 and 3.1 s near x = 5, bores at 2.3
+// and 4.4 s near x = 7.
+TEST(OverturnEpisodes, ALaterOverturnInTheSamePeriodIsNotAnotherWave) {
+  std::vector<OverturnSample> s;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 0.01 * i;
+    const bool plunge = (t >= 0.995 && t < 1.105) || (t >= 3.095 && t < 3.205);
+    const bool bore = (t >= 2.295 && t < 2.355) || (t >= 4.395 && t < 4.455);
+    s.push_back(plunge ? overturned(t, 5.0 + (t > 3 ? 0.1 : 0.0), 5.2) : bore ? overturned(t, 7.0, 7.1) : OverturnSample{t, {}});
+  }
+  const auto e = overturn_episodes(s, 2.0, 0.0, 3);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_NEAR(e[0].x_p, 5.0, 1e-9);
+  EXPECT_NEAR(e[1].x_p, 5.1, 1e-9);
+  EXPECT_NEAR(e[1].t_start, 3.1, 0.006);
+}
+
+}  // namespace surfsph::analysis
