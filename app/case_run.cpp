@@ -19,6 +19,7 @@
 
 #include "analysis/overturn.hpp"
 #include "cases/geometry.hpp"
+#include "cases/standing_wave.hpp"
 #include "grid/series_file.hpp"
 #include "viz/grid_vti.hpp"
 #include "viz/particle_vtu.hpp"
@@ -271,16 +272,10 @@ void CaseRun::settle() {
 
 // [initial] standing_wave: the fluid takes the linear wave's velocities (flat surface, t = 0).
 void CaseRun::start_standing_wave() {
-  const cases::StandingWave wave = standing_wave(cfg_);
+  const cases::StandingWave wave = cases::standing_wave(cfg_);
   sph::Particles& P = sim_->particles();
   for (std::size_t a = 0; a < P.size(); ++a)
     if (P.kind[a] == sph::Kind::fluid) wave.velocity(P.x[a], P.z[a], 0.0, P.u[a], P.w[a]);
-}
-
-cases::StandingWave standing_wave(const cases::CaseConfig& c) {
-  const double z_bed = c.geometry.bed.front()[1];
-  return cases::StandingWave::make(c.initial.amplitude, c.initial.mode, c.geometry.tank_length, c.still_water_level - z_bed, z_bed,
-                                   c.solver.g);
 }
 
 void CaseRun::write_output() {

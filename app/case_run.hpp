@@ -14,7 +14,6 @@
 #include "app/checkpoint.hpp"
 #include "app/csv_log.hpp"
 #include "cases/case_config.hpp"
-#include "cases/standing_wave.hpp"
 #include "coupling/coupler.hpp"
 #include "sph/simulation.hpp"
 #include "viz/pvd_collection.hpp"
@@ -95,9 +94,6 @@ struct CaseEstimate {
 double expected_rate(const sph::SolverConfig& s);
 CaseEstimate estimate(const cases::CaseConfig& c);
 double estimate_dt(const cases::CaseConfig& c);  // the time step at rest
-
-// The linear standing wave of a case with [initial] type = "standing_wave".
-cases::StandingWave standing_wave(const cases::CaseConfig& c);
 
 class CaseRun {
  public:

@@ -9,6 +9,7 @@
 #include "analysis/series.hpp"
 #include "app/case_run.hpp"
 #include "cases/case_config.hpp"
+#include "cases/standing_wave.hpp"
 
 namespace surfsph::bench {
 

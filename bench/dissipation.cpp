@@ -9,8 +9,7 @@
 //    is the linear wave's ρ g a² L / 4), and the loss per period 1 − e^(−γT);
 //  - the period, from the times of those maxima;
 //  - the drift of the total energy over the run, in units of the wave's: where nothing
-//    injects energy it can only fall (dynamic walls, whose density is floored at ρ0, pump
-//    energy in under an oscillating flow: they rectify it);
+//    injects energy it can only fall (docs/validation/dissipation.md: what the walls do);
 //  - the velocity noise at the end: the rms over the fluid of u − C U(x), (U, W) the linear
 //    mode's velocity shape and C its least-squares amplitude, over a ω with a = a(0) e^(−γt).
 #include <algorithm>
@@ -76,25 +75,19 @@ StandingWaveDecay standing_wave_decay(const app::RunResult& r, const sph::Partic
     s.gamma = -0.5 * (n * sty - st * sy) / (n * stt - st * st);
   }
   s.loss_per_period = 1.0 - std::exp(-s.gamma * T_lin);
-  // velocity noise against the mode's shape
-  double num = 0, den = 0, mass = 0;
+  // velocity noise against the mode's shape: the residual of the least-squares fit C from
+  // three sums, Σ m |u − C U|² = Σ m |u|² − C Σ m u·U
+  double uU = 0, UU = 0, uu = 0, mass = 0;
   for (std::size_t a = 0; a < P.size(); ++a) {
     if (P.kind[a] != sph::Kind::fluid) continue;
     double U, W;
     w.velocity(P.x[a], P.z[a], 0.0, U, W);
-    num += P.m[a] * (P.u[a] * U + P.w[a] * W);
-    den += P.m[a] * (U * U + W * W);
+    uU += P.m[a] * (P.u[a] * U + P.w[a] * W);
+    UU += P.m[a] * (U * U + W * W);
+    uu += P.m[a] * (P.u[a] * P.u[a] + P.w[a] * P.w[a]);
     mass += P.m[a];
   }
-  const double C = den > 0 ? num / den : 0.0;
-  double res = 0;
-  for (std::size_t a = 0; a < P.size(); ++a) {
-    if (P.kind[a] != sph::Kind::fluid) continue;
-    double U, W;
-    w.velocity(P.x[a], P.z[a], 0.0, U, W);
-    const double du = P.u[a] - C * U, dw = P.w[a] - C * W;
-    res += P.m[a] * (du * du + dw * dw);
-  }
+  const double C = UU > 0 ? uU / UU : 0.0, res = std::max(0.0, uu - C * uU);
   // the amplitude at the end from the start's and the measured decay (the total energy also
   // holds what the walls pump in: dE_tot)
   const double t_end = rows.back().t;
@@ -160,7 +153,7 @@ int dissipation(const DissipationOptions& o) {
       c.output.particles = false;
       c.coupling.gauges.gauges.clear();
       c.coupling.grid.enabled = false;
-      const cases::StandingWave w = app::standing_wave(c);
+      const cases::StandingWave w = cases::standing_wave(c);
       c.t_end = o.periods * w.period();
       c.output.diagnostics_interval = w.period() / 80.0;
       app::CaseRun run(c, app::RunOptions{.threads = o.threads, .progress = false});

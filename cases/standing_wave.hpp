@@ -15,6 +15,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "cases/case_config.hpp"
+
 namespace surfsph::cases {
 
 struct StandingWave {
@@ -40,5 +42,11 @@ struct StandingWave {
   double decay_interior(double nu) const { return 2.0 * nu * k * k; }
   double decay_bed(double nu) const { return std::sqrt(0.5 * nu * omega) * k / std::sinh(2.0 * k * d); }
 };
+
+// The wave of a case with [initial] type = "standing_wave" (its flat bed and fluid block).
+inline StandingWave standing_wave(const CaseConfig& c) {
+  const double z_bed = c.geometry.bed.front()[1];
+  return StandingWave::make(c.initial.amplitude, c.initial.mode, c.geometry.tank_length, c.still_water_level - z_bed, z_bed, c.solver.g);
+}
 
 }  // namespace surfsph::cases

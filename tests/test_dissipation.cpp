@@ -18,14 +18,16 @@ using namespace surfsph;
 
 namespace {
 
-app::RunResult run(const cases::CaseConfig& c, const sph::Particles** end = nullptr, std::unique_ptr<app::CaseRun>* keep = nullptr) {
-  auto r = std::make_unique<app::CaseRun>(c, app::RunOptions{.threads = 2, .progress = false});
-  app::RunResult res = r->run();
-  if (end && keep) {
-    *keep = std::move(r);
-    *end = &(*keep)->simulation().particles();
-  }
-  return res;
+// A run and the simulation it leaves (its last particles).
+struct Finished {
+  std::unique_ptr<app::CaseRun> run;
+  app::RunResult result;
+  const sph::Particles& particles() const { return run->simulation().particles(); }
+};
+Finished run(const cases::CaseConfig& c) {
+  Finished f{std::make_unique<app::CaseRun>(c, app::RunOptions{.threads = 2, .progress = false}), {}};
+  f.result = f.run->run();
+  return f;
 }
 
 }  // namespace
@@ -35,14 +37,14 @@ app::RunResult run(const cases::CaseConfig& c, const sph::Particles** end = null
 TEST(StandingWave, StartsWithTheLinearWavesEnergyAndTurnsItPotential) {
   cases::CaseConfig c = surfsph::testing::load_project_case("standing_wave.toml", {"sph.dx=0.02", "time.settle=0.3", "time.t_end=0.45",
                                                                           "output.diagnostics_interval=0.01"});
-  const cases::StandingWave w = app::standing_wave(c);
+  const cases::StandingWave w = cases::standing_wave(c);
   EXPECT_NEAR(w.k, std::numbers::pi / 1.42, 1e-12);
   EXPECT_NEAR(w.omega * w.omega, 9.81 * w.k * std::tanh(w.k * 0.34), 1e-9);
-  const app::RunResult r = run(c);
+  const app::RunResult r = run(c).result;
   ASSERT_TRUE(r.completed()) << r.status;
   const double e_lin = 1000.0 * 9.81 * 0.017 * 0.017 * 1.42 / 4.0;
   EXPECT_NEAR(r.diagnostics.front().d.kinetic / e_lin, 1.0, 0.01);
-  double k_quarter = 1e30;  // around a quarter period (the coarse wave runs 8 % fast)
+  double k_quarter = 1e30;  // around a quarter period (the coarse wave runs fast)
   for (const auto& row : r.diagnostics)
     if (row.t > 0.15 * w.period() && row.t < 0.35 * w.period()) k_quarter = std::min(k_quarter, row.d.kinetic);
   EXPECT_LT(k_quarter / e_lin, 0.5);
@@ -71,20 +73,19 @@ TEST(StandingWave, DecayMeasurementRecoversAKnownRateAndPeriod) {
 }
 
 // The benchmark's coarse row (d/dx = 17, two periods) with the flume's scheme: the period
-// within 10 % of linear theory and a loss per period far above the viscous one but bounded
-// (today 13 % per period: what the flume's wave loses at this resolution, docs/validation).
+// within 10 % of linear theory and a loss per period above the viscous one but bounded
+// (the table and what it means: docs/validation/dissipation.md).
 TEST(StandingWave, CoarseFlumeSchemeLossAndPeriod) {
   cases::CaseConfig c = surfsph::testing::load_project_case("standing_wave.toml", {"sph.dx=0.02", "time.settle=0.5"});
-  const cases::StandingWave w = app::standing_wave(c);
+  const cases::StandingWave w = cases::standing_wave(c);
   c.t_end = 2 * w.period();
   c.output.particles = false;
   c.coupling.gauges.gauges.clear();
   c.output.diagnostics_interval = w.period() / 80;
-  std::unique_ptr<app::CaseRun> keep;
-  const sph::Particles* P = nullptr;
-  const app::RunResult r = run(c, &P, &keep);
+  const Finished f = run(c);
+  const app::RunResult& r = f.result;
   ASSERT_TRUE(r.completed()) << r.status;
-  const bench::StandingWaveDecay d = bench::standing_wave_decay(r, *P, w, 1000.0, 9.81, 1.42);
+  const bench::StandingWaveDecay d = bench::standing_wave_decay(r, f.particles(), w, 1000.0, 9.81, 1.42);
   std::printf("  d/dx = 17: loss %.3f per period, T/T_lin - 1 = %.4f, noise %.3f\n", d.loss_per_period, d.period / w.period() - 1, d.noise);
   EXPECT_NEAR(d.period / w.period(), 1.0, 0.1);
   EXPECT_GT(d.loss_per_period, 1 - std::exp(-w.decay_interior(1e-6) * w.period()));
@@ -177,9 +178,9 @@ TEST(Wavemaker, RepulsivePaddleMovesAndPushesTheWater) {
   for (double t = 0.2; t <= c.wavemaker.period; t += 0.01)
     if (m.position(t) > m.position(t_star)) t_star = t;
   c.t_end = t_star;
-  std::unique_ptr<app::CaseRun> keep;
-  const sph::Particles* P = nullptr;
-  const app::RunResult r = run(c, &P, &keep);
+  const Finished f = run(c);
+  const app::RunResult& r = f.result;
+  const sph::Particles* P = &f.particles();
   ASSERT_TRUE(r.completed()) << r.status;
   EXPECT_EQ(r.lost, 0u);
   double x_min = 1e30;
