@@ -48,7 +48,7 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   e.c0 = c.solver.c0;
   e.dt = estimate_dt(c);
   e.steps = std::ceil((c.settle + c.t_end) / e.dt);
-  e.force_evaluations = 2.0 * e.steps * double(e.fluid + e.walls);
+  e.force_evaluations = (c.solver.integrator == sph::IntegratorType::symplectic ? 2.0 : 1.0) * e.steps * double(e.fluid + e.walls);
   e.rate = expected_rate(c.solver);
   e.wall_s = e.force_evaluations / e.rate;
   return e;
@@ -97,6 +97,7 @@ CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), 
 void CaseRun::set_up() {
 #ifdef _OPENMP
   if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
+  if (opt_.tune_threads && omp_get_max_threads() > 1) tuner_.emplace(omp_get_max_threads());
 #endif
   if (!opt_.out_dir.empty()) ensure_writable(opt_.out_dir);  // before any work
   cases::Scene scene = cases::build_scene(cfg_);
@@ -259,6 +260,7 @@ void CaseRun::settle() {
       return;
     }
     sim_->damp_velocities(std::exp(-sim_->last_dt() / cfg_.settle_damping_time));
+    retune(now_s());
     if (opt_.progress && now_s() - t0 >= next_settle_log) {  // a fine settle can take minutes: say so
       next_settle_log += 10.0;
       std::fprintf(stderr, "[surfsph] settling: t=%.4f/%.4g s step=%lld wall=%.1f s\n", sim_->time(), cfg_.settle,
@@ -268,6 +270,17 @@ void CaseRun::settle() {
   progress_.settle_steps = sim_->steps();
   sim_->damp_velocities(0.0);
   sim_->reset_clock();
+}
+
+// After a step ending at wall time `now`: the thread count the tuner picks for the next ones.
+void CaseRun::retune(double now) {
+#ifdef _OPENMP
+  if (!tuner_) return;
+  const int before = tuner_->threads(), next = tuner_->after_step(now);
+  if (next != before) omp_set_num_threads(next);
+#else
+  (void)now;
+#endif
 }
 
 // [initial] standing_wave: the fluid takes the linear wave's velocities (flat surface, t = 0).
@@ -588,6 +601,7 @@ RunResult CaseRun::run() {
       if (sim_->time() >= next_output_ - 1e-12) write_output();
       sample_coupling(false);
       const double now = now_s(), wall = now - t0;
+      retune(now);
       if ((ck.interval_steps > 0 && sim_->steps() % ck.interval_steps == 0) ||
           (ck.interval_minutes > 0 && now - last_checkpoint_wall_ >= 60.0 * ck.interval_minutes))
         write_checkpoint(wall);
@@ -631,6 +645,12 @@ RunResult CaseRun::run() {
   r.outside_tank_max = std::max(progress_.outside_max, cases::count_outside_tank(sim_->particles(), cfg_.geometry));
 #ifdef _OPENMP
   r.threads = omp_get_max_threads();
+  if (tuner_) {
+    r.threads = tuner_->candidates().front();
+    r.thread_counts = tuner_->candidates();
+    r.thread_wall_s = tuner_->wall_at();
+    omp_set_num_threads(r.threads);
+  }
 #endif
   r.mass_drift = (r.end.mass - r.start.mass) / r.start.mass;
   r.energy_drift = (r.end.total() - r.start.total()) / std::max(1e-300, std::abs(r.start.total()));
@@ -711,17 +731,23 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["status"] = r.status;
   j["case_file"] = std::filesystem::absolute(cfg_.file).string();
   j["scheme"] = sim_->scheme().description();
+  j["integrator"] = sph::integrator_name(cfg_.solver.integrator);
   j["t_end_s"] = sim_->time();
   j["wall_time_s"] = r.wall_s;
   j["segments"] = r.segments;
   if (!r.checkpoint.empty()) j["checkpoint_file"] = "checkpoint.h5";
   j["steps"] = r.steps;
   j["settle"] = {{"simulated_s", cfg_.settle}, {"steps", r.settle_steps}};
-  j["force_evaluations_per_step"] = 2;
+  j["force_evaluations_per_step"] = r.steps > 0 ? double(r.force_evaluations) / double(r.steps) : 0.0;
   j["particles"] = {{"fluid", r.fluid}, {"walls", r.walls}, {"total", r.particles}};
   j["particle_steps_per_s"] = r.particle_steps_per_s();
   j["force_evaluations_per_s"] = r.force_evaluations_per_s();
   j["threads"] = r.threads;
+  if (!r.thread_counts.empty()) {  // the thread tuner's: the counts tried, and where the wall time went
+    nlohmann::json tt = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.thread_counts.size(); ++i) tt.push_back({{"threads", r.thread_counts[i]}, {"wall_s", r.thread_wall_s[i]}});
+    j["thread_tuner"] = tt;
+  }
   j["mass_drift"] = r.mass_drift;
   j["energy"] = {{"start_J_per_m", r.start.total()}, {"end_J_per_m", r.end.total()}, {"drift", r.energy_drift},
                  {"kinetic_end_J_per_m", r.end.kinetic}};

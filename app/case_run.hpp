@@ -13,6 +13,7 @@
 #include "analysis/series.hpp"
 #include "app/checkpoint.hpp"
 #include "app/csv_log.hpp"
+#include "app/thread_tuner.hpp"
 #include "cases/case_config.hpp"
 #include "coupling/coupler.hpp"
 #include "sph/simulation.hpp"
@@ -23,6 +24,10 @@ namespace surfsph::app {
 struct RunOptions {
   std::filesystem::path out_dir{};  // empty: no files at all (tests, benchmarks)
   int threads = 0;                // 0: OpenMP's default
+  // Let the run choose between `threads` and fewer while it goes (app/thread_tuner.hpp):
+  // the results are the same, the time is the best the machine's load allows. Off where a
+  // speed is measured at a given thread count (the benchmarks).
+  bool tune_threads = true;
   bool progress = true;
   // Polled between steps: when it turns true the run stops cleanly (outputs and summary
   // written, status "interrupted"). The program sets it from SIGINT/SIGTERM.
@@ -55,7 +60,10 @@ struct RunResult {
   std::int64_t steps = 0, force_evaluations = 0;
   std::int64_t settle_steps = 0;  // steps spent settling before t = 0 (not timed)
   std::size_t particles = 0, fluid = 0, walls = 0, lost = 0, outside_tank_max = 0;
-  int threads = 1;
+  int threads = 1;                // the most it used
+  // with tune_threads: the counts tried and the wall time spent at each
+  std::vector<int> thread_counts;
+  std::vector<double> thread_wall_s;
   int segments = 1;              // 1 + the restarts this run went through
   std::string checkpoint;        // the newest checkpoint's file ("" when none)
   std::vector<sph::LostParticle> lost_particles;  // this segment's, in order
@@ -114,6 +122,7 @@ class CaseRun {
   void settle();
   void start_standing_wave();
   void write_output();
+  void retune(double now);
   void record_front();
   void record_breaking();
   void record_probes();
@@ -132,6 +141,7 @@ class CaseRun {
   RunOptions opt_;
   Fault fault_;
   std::unique_ptr<sph::Simulation> sim_;
+  std::optional<ThreadTuner> tuner_;
   std::optional<viz::PvdCollection> pvd_;
   // counters, logs kept so far, start diagnostics: what a checkpoint saves
   RunProgress progress_;

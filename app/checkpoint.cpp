@@ -72,6 +72,9 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     if (P.tau_xx.size() == n) {  // SPS: the lagged stress, so that a restart continues bit for bit
       arr("tau_xx", P.tau_xx, "m^2/s^2"); arr("tau_xz", P.tau_xz, "m^2/s^2"); arr("tau_zz", P.tau_zz, "m^2/s^2");
     }
+    // what the integrator carries between steps (sph/integrator.hpp), and the step it allows
+    for (std::size_t k = 0; k < P.carried.size(); ++k) arr(("carried_" + std::to_string(k)).c_str(), P.carried[k], "integrator's");
+    f.set_attribute("/", "carried_dt_s", P.carried_dt);
 
     const RunProgress& r = c.progress;
     const std::pair<const char*, double> counters[] = {
@@ -135,6 +138,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       for (const std::vector<double>* v : {&P.tau_xx, &P.tau_xz, &P.tau_zz})
         if (v->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
     }
+    for (std::size_t k = 0; f.has("particles/carried_" + std::to_string(k)); ++k) {
+      P.carried.push_back(arr(("carried_" + std::to_string(k)).c_str()));
+      if (P.carried.back().size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
+    }
+    if (!P.carried.empty()) P.carried_dt = f.attribute_number("/", "carried_dt_s");
     for (std::size_t a = 0; a < n; ++a) {
       P.kind.push_back(static_cast<sph::Kind>(static_cast<int>(kind[a])));
       P.id.push_back(static_cast<std::uint32_t>(id[a]));

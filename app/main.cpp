@@ -123,7 +123,8 @@ app::Checkpoint checkpoint_to_continue(const cases::CaseConfig& c, const std::st
   return ck;
 }
 
-int cmd_run(const std::string& file, std::string out, int threads, const std::vector<std::string>& sets, const std::string& restart) {
+int cmd_run(const std::string& file, std::string out, int threads, bool fixed_threads, const std::vector<std::string>& sets,
+            const std::string& restart) {
   cases::CaseConfig c = cases::load_case(file, sets);  // throws before anything is written
   if (!restart.empty()) {
     if (!out.empty() && std::filesystem::absolute(out) != std::filesystem::absolute(restart))
@@ -132,7 +133,7 @@ int cmd_run(const std::string& file, std::string out, int threads, const std::ve
   }
   if (out.empty()) out = (std::filesystem::path("runs") / c.name).string();
   if (threads < 0) throw cases::CaseError("--threads: must be >= 0");
-  app::RunOptions opt{out, threads, true, &stop_requested, {}, {}};
+  app::RunOptions opt{.out_dir = out, .threads = threads, .tune_threads = !fixed_threads, .progress = true, .stop = &stop_requested};
   if (const char* f = std::getenv("SURFSPH_FAULT")) opt.fault = f;
   if (!restart.empty()) {
     opt.resume = checkpoint_to_continue(c, restart);
@@ -197,7 +198,11 @@ int main(int argc, char** argv) {
   CLI::App* run = cli.add_subcommand("run", "Run a case file");
   run->add_option("case", run_file, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out,-o", out, "Output folder (default: runs/<case name>)");
-  run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads,-j", threads, "OpenMP threads, the most it uses (default: all cores)")->check(CLI::NonNegativeNumber);
+  bool fixed_threads = false;
+  run->add_flag("--fixed-threads", fixed_threads,
+                "Use exactly --threads throughout (by default the run times fewer threads now and then and keeps the fastest: "
+                "on a busy machine that is fewer; the results are the same)");
   std::vector<std::string> sets;
   std::string restart;
   run->add_option("--restart", restart, "Continue the run in this folder from its newest checkpoint (same case; t_end may grow)")
@@ -357,6 +362,6 @@ int main(int argc, char** argv) {
     }
     if (*check) return cmd_check(check_file, sets);
     if (*exp_gauges) return cmd_export_gauges(export_run, export_csv, export_out);
-    return cmd_run(run_file, out, threads, sets, restart);
+    return cmd_run(run_file, out, threads, fixed_threads, sets, restart);
   });
 }

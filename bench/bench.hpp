@@ -72,6 +72,16 @@ struct DambreakOptions {
 };
 int dambreak(const DambreakOptions& o);
 
+// busy.cpp: wall time alone and beside a busy loop, per fixed thread count and tuned.
+struct BusyOptions {
+  std::string case_file = "cases/dambreak_lobovsky.toml";
+  double dx = 0.02, t_end = 0.2;  // the case: 2 378 particles, the first 0.2 s
+  int threads = 0;                // the most: 0, every hardware thread
+  int rounds = 3;
+  std::vector<std::string> sets;
+};
+int busy(const BusyOptions& o);
+
 struct TermsOptions {
   std::string case_file = "cases/dambreak_lobovsky.toml";
   double dx = 0.005, t_end = 0.05;

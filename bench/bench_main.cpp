@@ -4,6 +4,7 @@
 //   surfsph-bench terms      [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench still-tank [--case FILE] [--dx DX] [--t-end T] [--threads N]
 //   surfsph-bench dissipation [--case FILE] [--dx LIST] [--periods N] [--variants LIST] [--threads N] [--set K=V]
+//   surfsph-bench busy       [--case FILE] [--dx DX] [--t-end T] [--threads N] [--rounds R] [--set K=V]
 //   surfsph-bench coupling   [--case FILE] [--dx DX] [--t-end T] [--interval S] [--fields LIST] [--threads N]
 //   surfsph-bench fuzz       [--count N] [--seed S] [--cases LIST] [--cli K] [--show I | --show-cli I]
 // Exit codes: 0 done (verdicts are printed, not returned), 2 bad input, 1 failure in a run.
@@ -61,6 +62,16 @@ void add_dissipation(CLI::App& cli, bench::DissipationOptions& o) {
   sc->add_option("--set", o.sets, "Override a case key over every variant: table.key=value (repeatable)");
 }
 
+void add_busy(CLI::App& cli, bench::BusyOptions& o) {
+  CLI::App* sc = cli.add_subcommand("busy", "Wall time alone and beside a busy loop it starts itself: each thread count, and tuned");
+  sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
+  sc->add_option("--dx", o.dx, "Particle spacing, m (0: the case's)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  sc->add_option("--t-end", o.t_end, "Simulated time, s")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--threads", o.threads, "The most threads (default: every hardware thread)")->check(CLI::PositiveNumber);
+  sc->add_option("--rounds", o.rounds, "Interleaved rounds")->check(CLI::PositiveNumber)->capture_default_str();
+  sc->add_option("--set", o.sets, "Override a case key: table.key=value (repeatable)");
+}
+
 void add_coupling(CLI::App& cli, bench::CouplingOptions& o) {
   CLI::App* sc = cli.add_subcommand("coupling", "Cost of projecting the whole tank onto a grid at spacing dx (and gauges) at 100 Hz");
   sc->add_option("--case", o.case_file, "Case file")->capture_default_str();
@@ -97,12 +108,15 @@ int main(int argc, char** argv) {
   add_dissipation(cli, dissipation);
   bench::CouplingOptions coupling;
   add_coupling(cli, coupling);
+  bench::BusyOptions busy;
+  add_busy(cli, busy);
   bench::FuzzOptions fuzz;
   add_fuzz(cli, fuzz);
   return app::run_command_line(cli, argc, argv, [&] {
     if (*cli.get_subcommand("dambreak")) return bench::dambreak(dambreak);
     if (*cli.get_subcommand("terms")) return bench::terms(terms);
     if (*cli.get_subcommand("coupling")) return bench::coupling(coupling);
+    if (*cli.get_subcommand("busy")) return bench::busy(busy);
     if (*cli.get_subcommand("fuzz")) return bench::fuzz(fuzz);
     if (*cli.get_subcommand("dissipation")) return bench::dissipation(dissipation);
     return bench::still_tank(still);

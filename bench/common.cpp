@@ -84,7 +84,7 @@ cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, 
 }
 
 Run run_case(const cases::CaseConfig& c, int threads) {
-  app::CaseRun run(c, app::RunOptions{.threads = threads, .progress = false});
+  app::CaseRun run(c, app::RunOptions{.threads = threads, .tune_threads = false, .progress = false});
   Run r;
   r.result = run.run();
   r.scheme = run.simulation().scheme().description();

@@ -107,7 +107,11 @@ struct Variant {
 // The case file's scheme (the flume's) first, then one change at a time.
 const std::vector<Variant>& variants() {
   static const std::vector<Variant> v = {
-      {"flume", "the case file's: dynamic walls, laminar + SPS (C_s 0.12), Fourtakas delta 0.1", {}},
+      {"flume", "the case file's (the flume's): h = 1.72 dx, mDBC walls (4 layers), laminar + SPS (C_s 0.12), Fourtakas delta 0.1", {}},
+      {"leapfrog", "the kick-drift-kick leapfrog (one force evaluation per step)", {"time.integrator=\"leapfrog\""}},
+      {"verlet", "the Verlet integrator (one force evaluation per step)", {"time.integrator=\"verlet\""}},
+      {"h13_dynamic", "the flume's scheme before issue 23: h = 1.3 dx, dynamic walls (2 layers)",
+       {"sph.dx_over_h=0.77", "boundary.type=\"dynamic\"", "boundary.layers=2"}},
       {"no_sps", "laminar viscosity only (no SPS)", {"sph.viscosity=\"laminar\""}},
       {"sps_017", "SPS C_s = 0.17", {"sph.sps_cs=0.17"}},
       {"artificial", "artificial viscosity alpha 0.02 in place of laminar + SPS", {"sph.viscosity=\"artificial\"", "sph.alpha=0.02"}},
@@ -117,7 +121,7 @@ const std::vector<Variant>& variants() {
       {"xsph", "with XSPH eps 0.5", {"sph.xsph_epsilon=0.5"}},
       {"seed", "the seed paper's: Shepard every 30 steps and XSPH 0.5, no diffusion", {"sph.density=\"shepard\"", "sph.xsph_epsilon=0.5"}},
       {"shifting", "with particle shifting (Sun et al. 2017)", {"sph.shifting=\"sun2017\""}},
-      {"mdbc", "mDBC walls", {"boundary.type=\"mdbc\""}},
+      {"dynamic", "dynamic walls (4 layers)", {"boundary.type=\"dynamic\""}},
       {"repulsive", "repulsive walls (Monaghan & Kos R-hat)", {"boundary.type=\"repulsive\""}},
       {"repulsive_pow4", "repulsive walls, resting profile q^-4 - 1", {"boundary.type=\"repulsive\"", "boundary.repulsive_profile=\"inverse_power\""}},
   };
@@ -156,7 +160,7 @@ int dissipation(const DissipationOptions& o) {
       const cases::StandingWave w = cases::standing_wave(c);
       c.t_end = o.periods * w.period();
       c.output.diagnostics_interval = w.period() / 80.0;
-      app::CaseRun run(c, app::RunOptions{.threads = o.threads, .progress = false});
+      app::CaseRun run(c, app::RunOptions{.threads = o.threads, .tune_threads = false, .progress = false});
       const app::RunResult r = run.run();
       if (!r.completed()) {
         std::printf("%-15s %7.4f  run %s\n", v->name, dx, r.status.c_str());

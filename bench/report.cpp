@@ -131,7 +131,7 @@ Row run(const std::string& case_name, const std::string& variant, const std::str
   std::fflush(stdout);
   std::filesystem::remove_all(dir);
   app::ensure_writable(dir);
-  app::CaseRun cr(c, app::RunOptions{.out_dir = dir, .threads = threads, .progress = false});
+  app::CaseRun cr(c, app::RunOptions{.out_dir = dir, .threads = threads, .tune_threads = false, .progress = false});
   Row row{case_name, variant, dx, cr.run(), c, 0, c.t_end, "", nan, nlohmann::json::object()};
   row.neighbours = mean_neighbours(cr.simulation().particles(), 2.0 * c.solver.h);
   return row;
@@ -253,6 +253,14 @@ void score_flume(Row& w, const std::filesystem::path& dir, double periods, doubl
       w.detail["G1_H_m"] = g.H_m;
       w.error = g.waves > 0 ? std::abs(g.H_m / H_target - 1) : nan;
       w.detail["G1_H_error"] = w.error;
+    }
+    // where the case records breaking: the plunge point and H_b against the experiment
+    if (rep.plunge && !rep.plunge->episodes.empty()) {
+      w.detail["x_p_m"] = rep.plunge->x_p_m;
+      w.detail["x_p_error_m"] = rep.plunge->x_p_error_m;
+      w.detail["H_b_m"] = rep.plunge->H_b_m;
+      w.detail["H_b_error"] = rep.plunge->H_b_error;
+      w.detail["plunge_episodes"] = rep.plunge->episodes.size();
     }
   } catch (const std::exception& e) {
     w.detail["waves_error"] = e.what();
@@ -390,7 +398,8 @@ int report(const ReportOptions& o) {
     // speed, c0 = 10 sqrt(g H) (the first contact's spike scales with c0: README, "Impact
     // pressure"), and with the other walls
     std::vector<std::pair<std::string, std::vector<std::string>>> variants{
-        {"reference", {}}, {"diffusion", {"sph.density=\"fourtakas2019\""}}};
+        {"reference", {}}, {"diffusion", {"sph.density=\"fourtakas2019\""}},
+        {"leapfrog", {"time.integrator=\"leapfrog\""}}};  // one force evaluation per step (sph/leapfrog_integrator.hpp)
     if (!o.quick) {
       variants.push_back({"xsph", {"sph.xsph_epsilon=0.5"}});
       variants.push_back({"diff_c10", {"sph.density=\"fourtakas2019\"", "fluid.c0_coefficient=10.0"}});
@@ -440,12 +449,15 @@ int report(const ReportOptions& o) {
     const std::string file = "cases/sf05.toml";
     const cases::CaseConfig base = cases::load_case(find_file(file));
     const double T = base.wavemaker.period;
+    const std::vector<std::pair<std::string, std::vector<std::string>>> variants{
+        {"case", {}}, {"leapfrog", {"time.integrator=\"leapfrog\""}}};  // one force evaluation per step
+    for (const auto& [variant, extra] : variants)
     for (double dx : plan.flume_dx) {
-      // G1 only: the other gauges would cost samples and say nothing about the paddle
-      std::vector<std::string> ov{"time.t_end=" + number(plan.flume_periods * T), "gauges.points=[{name = \"G1\", x = 1.094}]",
-                                  "gauges.fields=[\"u\"]"};
-      const std::filesystem::path dir = runs / ("flume_" + dx_tag(dx));
-      Row w = run("flume", "case", file, dx, ov, dir, o.threads, true);
+      // the case's gauges (G1 for the paddle, the dense ones for H_b) and its breaking recorder
+      std::vector<std::string> ov{"time.t_end=" + number(plan.flume_periods * T), "gauges.fields=[\"u\"]"};
+      ov.insert(ov.end(), extra.begin(), extra.end());
+      const std::filesystem::path dir = runs / ("flume_" + variant + "_" + dx_tag(dx));
+      Row w = run("flume", variant, file, dx, ov, dir, o.threads, true);
       score_flume(w, dir, plan.flume_periods, plan.flume_warmup);
       if (rows.empty()) print_head();
       print_row(w);
@@ -453,6 +465,10 @@ int report(const ReportOptions& o) {
                   w.detail.contains("G1_H_m") ? number(w.detail["G1_H_m"].get<double>()).c_str() : "-",
                   w.detail.contains("G1_waves") ? std::to_string(w.detail["G1_waves"].get<int>()).c_str() : "0",
                   base.wavemaker.height, w.detail["wall_s_per_period"].get<double>());
+      if (w.detail.contains("x_p_m"))
+        std::printf("          plunge x_p = %.3f m (|x_p - 4.95| = %.3f m), H_b = %.4f m (%+.1f %%) over %d waves\n",
+                    w.detail["x_p_m"].get<double>(), w.detail["x_p_error_m"].get<double>(), w.detail["H_b_m"].get<double>(),
+                    100 * w.detail["H_b_error"].get<double>(), w.detail["plunge_episodes"].get<int>());
       rows.push_back(std::move(w));
     }
   }
@@ -462,7 +478,7 @@ int report(const ReportOptions& o) {
   j["threads"] = o.threads;
   j["total_wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   j["definitions"] = {
-      {"force_evaluations_per_s", "particles x force evaluations (2 per symplectic step) x steps / wall s"},
+      {"force_evaluations_per_s", "particles x force evaluations (2 per symplectic step, 1 per Verlet step) x steps / wall s"},
       {"neighbour_pairs_per_s", "neighbours per particle within 2h (fluid and walls, final state) x particles x force evaluations / wall s"},
       {"pressure", "coupling/pressure_probes.hpp: Shepard kernel average of fluid pressure at the wall point, sampled at the first "
                    "step past each probes.interval; peak_1ms: of its 1 ms running mean; plateau_noise: rms about the 5 ms mean"}};

@@ -723,6 +723,14 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
     c.t_end = t.positive("t_end");
     s.cfl = t.number("cfl", 0.2);
     if (!(s.cfl > 0 && s.cfl < 1)) t.fail("cfl", "must be in (0, 1) (got " + describe(s.cfl) + ")");
+    const std::string integrator = t.choice("integrator", {"symplectic", "leapfrog", "verlet"}, "symplectic");
+    s.integrator = integrator == "verlet"     ? sph::IntegratorType::verlet
+                   : integrator == "leapfrog" ? sph::IntegratorType::leapfrog
+                                              : sph::IntegratorType::symplectic;
+    if (s.integrator == sph::IntegratorType::verlet)
+      s.verlet_euler_steps = static_cast<int>(t.integer("verlet_euler_steps", 2, 1000, s.verlet_euler_steps));
+    else if (t.has("verlet_euler_steps"))
+      t.fail("verlet_euler_steps", "applies only with integrator = \"verlet\"");
     c.output_interval = t.positive("output_interval", c.t_end / 10);
     if (c.output_interval > c.t_end) t.fail("output_interval", "must not exceed t_end");
     s.fixed_dt = t.in_range("fixed_dt", 0.0, 1.0, 0.0);

@@ -10,6 +10,10 @@ enum class ViscosityType { artificial, laminar, laminar_sps };
 enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
 enum class WallType { dynamic, repulsive, mdbc };
 enum class ShiftingType { none, sun2017 };
+enum class IntegratorType { symplectic, leapfrog, verlet };
+inline const char* integrator_name(IntegratorType i) {
+  return i == IntegratorType::leapfrog ? "leapfrog" : i == IntegratorType::verlet ? "verlet" : "symplectic";
+}
 // dynamic and mdbc walls share the layout: layers of fluid-like particles outside the fluid
 inline bool wall_layers_like_fluid(WallType w) { return w != WallType::repulsive; }
 
@@ -33,6 +37,8 @@ struct SolverConfig {
   int repulsive_power = 0;      // their resting profile: 0 Monaghan & Kos's R̂, n the inverse power q^-n - 1
   double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold
   double cfl = 0.2;
+  IntegratorType integrator = IntegratorType::symplectic;
+  int verlet_euler_steps = 10;  // Verlet: every this many steps an Euler step damps its parasitic mode
   double fixed_dt = 0.0;     // > 0: fixed step
 };
 

@@ -43,6 +43,8 @@ void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) apply(*a, order, scratch_);
   for (auto* a : {&tau_xx, &tau_xz, &tau_zz})
     if (a->size() == size()) apply(*a, order, scratch_);
+  for (auto& a : carried)
+    if (a.size() == size()) apply(a, order, scratch_);
   apply(moving, order, scratch_moving_);
   apply(kind, order, scratch_kind_);
   apply(id, order, scratch_id_);
@@ -50,6 +52,7 @@ void Particles::permute(const std::vector<int>& order) {
 
 void Particles::shrink_to_fit() {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x, &tau_xx, &tau_xz, &tau_zz}) a->shrink_to_fit();
+  for (auto& a : carried) a.shrink_to_fit();
   kind.shrink_to_fit(); id.shrink_to_fit(); moving.shrink_to_fit();
 }
 

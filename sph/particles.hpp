@@ -33,6 +33,12 @@ struct Particles {
   // two). Empty without SPS, and empty means "not known yet": the scheme then computes it
   // from the current state with a pass of its own.
   std::vector<double> tau_xx, tau_xz, tau_zz;
+  // What the integrator carries from one step to the next (sph/integrator.hpp: Verlet's
+  // u, w, rho one step back; the leapfrog's last rates and the step they allow), kept beside
+  // the particles so that it follows every re-sort and goes into checkpoints. Empty means
+  // "not known yet": the integrator starts afresh.
+  std::vector<std::vector<double>> carried;
+  double carried_dt = 0;
 
   std::size_t size() const { return x.size(); }
 

@@ -15,7 +15,7 @@ constexpr double skin_over_h = 0.1;
 
 Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box)
     : cfg_(cfg), P_(std::move(particles)), box_(box), scheme_(make_scheme(cfg)),
-      cells_(box, 0.5 * (scheme_->support() + skin_over_h * cfg.h), 2), integrator_(cfg),
+      cells_(box, 0.5 * (scheme_->support() + skin_over_h * cfg.h), 2), integrator_(make_integrator(cfg)),
       eos_(cfg.rho0, cfg.c0, cfg.gamma) {
   P_.shrink_to_fit();  // arrays built by push_back (a scene, a checkpoint) carry up to 2x spare capacity
   sort_by_cell(P_, cells_, skip_, order_);
@@ -23,7 +23,7 @@ Simulation::Simulation(const SolverConfig& cfg, Particles particles, const grid:
 
 const StepReport& Simulation::step() {
   report_ = StepReport{};
-  last_dt_ = integrator_.step(P_, cells_, *scheme_, time_, paddle_ ? &*paddle_ : nullptr);
+  last_dt_ = integrator_->step(P_, cells_, *scheme_, time_, steps_, paddle_ ? &*paddle_ : nullptr);
   time_ += last_dt_;
   ++steps_;
   cells_current_ = false;
@@ -38,11 +38,12 @@ const StepReport& Simulation::step() {
 }
 
 void Simulation::rollback() {
-  const SymplecticIntegrator::State& s = integrator_.state_before();
+  const Integrator::State& s = integrator_->state_before();
   if (s.x.size() != P_.size()) return;  // no step taken yet
   P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
   // the stress came from the failed step: recomputed from the restored state when needed
   P_.tau_xx.clear(); P_.tau_xz.clear(); P_.tau_zz.clear();
+  Integrator::forget_history(P_);
   for (const LostParticle& l : report_.lost)
     for (std::size_t a = 0; a < P_.size(); ++a)
       if (P_.id[a] == l.id) P_.kind[a] = Kind::fluid;
@@ -64,6 +65,7 @@ void Simulation::restore(Particles particles, double time, std::int64_t steps, d
 void Simulation::damp_velocities(double factor) {
   for (std::size_t a = 0; a < P_.size(); ++a)
     if (P_.kind[a] == Kind::fluid) { P_.u[a] *= factor; P_.w[a] *= factor; }
+  integrator_->scale_carried_velocities(P_, factor);
 }
 
 // Every particle, fluid or wall: a non-finite field is a blow-up (reported, left as is for
@@ -87,7 +89,7 @@ void Simulation::check_particles() {
   for (int a = 0; a < n; ++a)
     if (problem(a)) flagged = 1;
   if (!flagged) return;
-  const SymplecticIntegrator::State& before = integrator_.state_before();
+  const Integrator::State& before = integrator_->state_before();
   for (int a = 0; a < n; ++a) {
     const char* field = problem(a);
     if (!field) continue;

@@ -10,7 +10,7 @@
 #include "sph/eos_tait.hpp"
 #include "sph/particles.hpp"
 #include "sph/scheme.hpp"
-#include "sph/symplectic_integrator.hpp"
+#include "sph/integrator.hpp"
 
 namespace surfsph::sph {
 
@@ -49,7 +49,8 @@ class Simulation {
   Simulation(const SolverConfig& cfg, Particles particles, const grid::Box& box);
 
   const StepReport& step();
-  // Undoes the last step (after a blow-up): particles, clock and lost marks as before it.
+  // Undoes the last step (after a blow-up): particles, clock and lost marks as before it
+  // (the integrator's history is dropped: a Verlet run continues with an Euler step).
   void rollback();
   // Continuing a run: replaces the state with a checkpoint's, exactly (no re-sorting, so
   // the next steps are bit-identical to those of the run that wrote it).
@@ -64,9 +65,9 @@ class Simulation {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }
-  std::int64_t force_evaluations() const { return 2 * steps_; }
+  std::int64_t force_evaluations() const { return integrator_->evaluations_per_step() * steps_; }
   // Steps that re-sorted the particles between their two stages (a particle outran the skin).
-  std::int64_t mid_step_sorts() const { return integrator_.mid_step_sorts(); }
+  std::int64_t mid_step_sorts() const { return integrator_->mid_step_sorts(); }
 
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
@@ -90,7 +91,7 @@ class Simulation {
   grid::Box box_;
   std::unique_ptr<Scheme> scheme_;
   grid::CellList cells_;
-  SymplecticIntegrator integrator_;
+  std::unique_ptr<Integrator> integrator_;
   std::optional<PistonMotion> paddle_;
   TaitEos eos_;
   double time_ = 0, last_dt_ = 0;

@@ -5,23 +5,11 @@
 
 namespace surfsph::sph {
 
-double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, const PistonMotion* paddle) {
+double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t,
+                                  const PistonMotion* paddle) {
   const int n = static_cast<int>(P.size());
-  const double rho0 = cfg_.rho0;
-  // walls whose density follows continuity (dynamic ones) never drop below rho0, so they
-  // never pull fluid in (boundary_dynamic_crespo2007.hpp); the others keep theirs
-  auto wall_rho = [&](double rho) { return rho < rho0 ? rho0 : rho; };
-
   const bool walls_evolve = scheme.wall_density_evolves();
-  sort_by_cell(P, cells, skip_, order_);
-  scheme.prepare_walls(P, cells);
-  scheme.evaluate(P, cells, rates_);
-  adopt_stress(P, rates_);
-  double dt = cfg_.fixed_dt;
-  if (dt <= 0.0) {
-    const double dt_f = rates_.acc_max > 0 ? std::sqrt(cfg_.h / rates_.acc_max) : 1e30;
-    dt = cfg_.cfl * std::min(dt_f, rates_.dt_cv_min);
-  }
+  const double dt = evaluate(P, cells, scheme);
   const double half = 0.5 * dt;
 
   // the step-start state is copied in the predictor's own loop: a serial copy left the second

@@ -31,21 +31,24 @@ TEST(Bench, QuickReportEndToEnd) {
   std::ifstream(out / "results.json") >> j;
   EXPECT_EQ(j["mode"], "quick");
   const nlohmann::json& runs = j["runs"];
-  ASSERT_EQ(runs.size(), 12u) << j.dump(1);  // 2 x 3 dam breaks, 3 still tanks, 3 flumes
+  // 3 x 3 dam breaks (the case's scheme, + diffusion, the leapfrog), 3 still tanks, 2 x 3 flumes
+  // (the case's symplectic predictor-corrector and the leapfrog)
+  ASSERT_EQ(runs.size(), 18u) << j.dump(1);
   for (const nlohmann::json& run : runs) {
     EXPECT_EQ(run["status"], "completed") << run.dump(1);
     EXPECT_GT(run["force_evaluations_per_s"].get<double>(), 1e5) << run.dump(1);
-    // pairs per particle: at most the full support's pi (2.6)^2 = 21, fewer at walls and surfaces
+    // pairs per particle: at most the full support's pi (2h/dx)^2, 21 at h = 1.3 dx and 37 at
+    // the flume's 1.72 dx, fewer at walls and surfaces
     const double nb = run["neighbours_per_particle"].get<double>();
     EXPECT_GT(nb, 8) << run.dump(1);
-    EXPECT_LT(nb, 22) << run.dump(1);
+    EXPECT_LT(nb, run["case"] == "flume" ? 38 : 22) << run.dump(1);
     EXPECT_NEAR(run["neighbour_pairs_per_s"].get<double>(), nb * run["force_evaluations_per_s"].get<double>(),
                 1e-6 * run["neighbour_pairs_per_s"].get<double>());
     EXPECT_TRUE(run["error"].is_number()) << run.dump(1);
   }
   // the dam-break front converges towards the measured one as dx shrinks (the reference
   // codes: 0.075 at 10 mm)
-  for (const char* v : {"reference", "diffusion"}) {
+  for (const char* v : {"reference", "diffusion", "leapfrog"}) {
     const nlohmann::json *coarse = find_run(runs, "dambreak", v, 0.02), *fine = find_run(runs, "dambreak", v, 0.0125);
     ASSERT_TRUE(coarse && fine) << v;
     EXPECT_LT((*fine)["error"].get<double>(), (*coarse)["error"].get<double>()) << v;
@@ -73,10 +76,12 @@ TEST(Bench, QuickReportEndToEnd) {
   EXPECT_LT((*still)["detail"]["u_max_over_sqrt_gd"].get<double>(), 0.02);
   EXPECT_EQ((*still)["detail"]["outside_or_lost"].get<int>(), 0);
   // the flume makes waves of the target height at G1 even at 42.5 mm (0.34 m / 8; one wave)
-  const nlohmann::json* flume = find_run(runs, "flume", "case", 0.34 / 8);
-  ASSERT_TRUE(flume);
-  EXPECT_GE((*flume)["detail"]["G1_waves"].get<int>(), 1);
-  EXPECT_LT((*flume)["error"].get<double>(), 0.3);
+  for (const char* v : {"case", "leapfrog"}) {
+    const nlohmann::json* flume = find_run(runs, "flume", v, 0.34 / 8);
+    ASSERT_TRUE(flume) << v;
+    EXPECT_GE((*flume)["detail"]["G1_waves"].get<int>(), 1) << v;
+    EXPECT_LT((*flume)["error"].get<double>(), 0.3) << v;
+  }
   // the PNG: error against cost
   const surfsph::viz::Image png = surfsph::viz::read_png(out / "speed_error.png");
   EXPECT_EQ(png.width, 1200);

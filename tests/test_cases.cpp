@@ -110,8 +110,10 @@ TEST(DamBreak, ReferenceCodesFrontWithSpecXsphAtTenMillimetres) {
 // against the target H = 0.105 m within 10 %: at 20 mm the wave is 5 particles high, and the
 // two reference codes at this dx give +1 % and +3 % at G1 after 12 periods (issue 4), so 10 %
 // leaves room for the shorter window without hiding a wrong stroke (Madsen's correction
-// beyond its range reads 18 % high, a halved stroke 50 % low). Mass is exact, nothing is
-// lost or leaves the tank.
+// beyond its range reads 18 % high, a halved stroke 50 % low). Mass is exact and nothing is
+// lost. The mDBC walls' surface is the bed line itself, and in the swash a few particles sit
+// up to a fifth of dx under it (dynamic walls held them above: docs/validation/sf05_breaking.md):
+// at the end none is deeper than dx/4.
 TEST(Flume, CoarseSF05WaveHeightAtG1) {
   const auto out = surfsph::testing::scratch_dir("flume_coarse");
   cases::CaseConfig c = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
@@ -123,7 +125,13 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
   ASSERT_TRUE(r.completed()) << r.status;
   EXPECT_EQ(r.mass_drift, 0.0);
   EXPECT_EQ(r.lost, 0u);
-  EXPECT_EQ(r.outside_tank_max, 0u);
+  const sph::Particles& P = run.simulation().particles();
+  double deepest = 0;
+  for (std::size_t a = 0; a < P.size(); ++a)
+    if (P.kind[a] == sph::Kind::fluid) deepest = std::max(deepest, c.geometry.bed_z(P.x[a]) - P.z[a]);
+  std::printf("  fluid outside the tank: at most %zu particles in the run; at the end the deepest %.4f m under the bed\n",
+              r.outside_tank_max, deepest);
+  EXPECT_LT(deepest, 0.25 * c.solver.dx);
   app::WavesRequest req;
   req.run = out;
   req.warmup_periods = 1;
@@ -136,21 +144,27 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
   EXPECT_NEAR(g1.H_m, 0.105, 0.1 * 0.105);
 }
 
-// `surfsph check`'s cost estimate against measured runs on this machine (README, "Speed"):
-// the 10 mm flume (laminar + SPS, Fourtakas diffusion) runs at 5.5-6.4 M force
-// evaluations/s on 2 threads (its first 0.4 s after 0.2 s of settling, 2026-12-13 evening); the
-// 20 mm flume's 6 periods at CFL 0.3 took 35 831 steps after 2 437 of settling (the estimate
-// counts resting steps, so it is a few per cent low); the plain dam-break scheme runs at
-// 8.3-9.1 M/s at 80 k particles.
+// `surfsph check`'s cost estimate against measured runs (README, "Speed"): the 10 mm flume
+// (laminar + SPS, Fourtakas diffusion) runs at 5.5-6.4 M force evaluations/s on 2 threads;
+// the 20 mm flume (h = 1.72 dx, mDBC, CFL 0.3, symplectic) took 28 720 steps to t = 14.52 s
+// after 1 847 of settling. The estimate counts steps at rest, a lower bound: the breaking
+// waves' speeds and accelerations shorten the step by about a tenth. The plain dam-break
+// scheme runs at 8.3-9.1 M/s at 80 k particles.
 TEST(Estimate, CostFollowsTheScheme) {
   cases::CaseConfig flume = surfsph::testing::load_project_case("sf05.toml");
   const app::CaseEstimate e = app::estimate(flume);
   EXPECT_NEAR(e.rate, 5.9e6, 0.05 * 5.9e6);
   EXPECT_NEAR(e.wall_s, e.force_evaluations / e.rate, 1e-6 * e.wall_s);
   const cases::CaseConfig coarse = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
-                                                    {"sph.dx=0.02", "time.t_end=14.52"});
+                                                    {"sph.dx=0.02", "time.t_end=14.52", "time.integrator=\"symplectic\""});
   const app::CaseEstimate ec = app::estimate(coarse);
-  EXPECT_NEAR(double(ec.steps), 35831.0 + 2437.0, 0.10 * (35831.0 + 2437.0));
+  const double measured = 28720.0 + 1847.0;
+  EXPECT_LE(double(ec.steps), measured);
+  EXPECT_GT(double(ec.steps), 0.85 * measured);
+  // one force evaluation per step instead of two
+  const cases::CaseConfig leapfrog = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
+                                                      {"sph.dx=0.02", "time.t_end=14.52", "time.integrator=\"leapfrog\""});
+  EXPECT_DOUBLE_EQ(app::estimate(leapfrog).force_evaluations, 0.5 * ec.force_evaluations);
   const cases::CaseConfig dam = surfsph::testing::load_project_case("dambreak_lobovsky.toml");
   EXPECT_GT(app::expected_rate(dam.solver), 8.3e6);
   EXPECT_LT(app::expected_rate(dam.solver), 9.1e6);

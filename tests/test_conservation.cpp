@@ -16,6 +16,11 @@
 
 using namespace surfsph;
 
+namespace surfsph::sph {
+// test names and failure messages show the integrator by name
+void PrintTo(IntegratorType i, std::ostream* os) { *os << integrator_name(i); }
+}  // namespace surfsph::sph
+
 namespace {
 
 std::string box_case(const std::string& extra_sph, double gravity, const std::string& block, double tank = 1.0) {
@@ -71,12 +76,16 @@ TEST(Conservation, LinearMomentumInAGravityFreeBox) {
   EXPECT_LT(d1.kinetic, 0.9 * d0.kinetic);  // viscosity acted: forces were not all zero
 }
 
-TEST(Conservation, TotalEnergyInAnInviscidSloshingBox) {
-  // A column collapsing in a closed box, no viscosity, no diffusion: kinetic + potential
-  // + internal (EOS) energy, walls' internal energy included, is conserved.
+// A column collapsing in a closed box, no viscosity, no diffusion: kinetic + potential
+// + internal (EOS) energy, walls' internal energy included, is conserved by both integrators.
+class EnergyConservation : public ::testing::TestWithParam<sph::IntegratorType> {};
+
+TEST_P(EnergyConservation, InAnInviscidSloshingBox) {
   const auto file = surfsph::testing::write_case(
       "energy", box_case("viscosity = \"artificial\"\nalpha = 0.0", 9.81, "x = [0.0, 0.15]\nz = [0.0, 0.2]", 0.4));
-  sph::Simulation sim = make_sim(cases::load_case(file));
+  cases::CaseConfig c = cases::load_case(file);
+  c.solver.integrator = GetParam();
+  sph::Simulation sim = make_sim(c);
   const sph::Diagnostics d0 = sim.diagnostics();
   double drift_max = 0, kinetic_max = 0;
   for (int i = 0; i < 400; ++i) {
@@ -85,11 +94,15 @@ TEST(Conservation, TotalEnergyInAnInviscidSloshingBox) {
     drift_max = std::max(drift_max, std::abs(d.total() - d0.total()));
     kinetic_max = std::max(kinetic_max, d.kinetic);
   }
-  std::printf("sloshing box: max |E - E0| / E0 = %.3e over 400 steps, max kinetic / E0 = %.3e\n",
-              drift_max / d0.total(), kinetic_max / d0.total());
+  std::printf("sloshing box: max |E - E0| / E0 = %.3e over 400 steps (t = %.3f s), max kinetic / E0 = %.3e\n",
+              drift_max / d0.total(), sim.time(), kinetic_max / d0.total());
   EXPECT_LT(drift_max, 1e-3 * d0.total()) << "E0 = " << d0.total() << " J/m";
   EXPECT_GT(kinetic_max, 0.02 * d0.total());  // a real exchange of potential and kinetic energy
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, EnergyConservation,
+                         ::testing::Values(sph::IntegratorType::symplectic, sph::IntegratorType::leapfrog, sph::IntegratorType::verlet),
+                         [](const auto& info) { return std::string(sph::integrator_name(info.param)); });
 
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalParticles) {
 #ifndef _OPENMP
@@ -107,20 +120,27 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalParticles) {
     return sim.particles();
   };
   const int saved = omp_get_max_threads();
-  const sph::Particles a = run(1), b = run(2);
-  omp_set_num_threads(saved);
-  ASSERT_EQ(a.size(), b.size());
   auto same = [](const std::vector<double>& p, const std::vector<double>& q) {
-    return std::memcmp(p.data(), q.data(), p.size() * sizeof(double)) == 0;
+    return p.size() == q.size() && std::memcmp(p.data(), q.data(), p.size() * sizeof(double)) == 0;
   };
-  EXPECT_TRUE(same(a.x, b.x));
-  EXPECT_TRUE(same(a.z, b.z));
-  EXPECT_TRUE(same(a.u, b.u));
-  EXPECT_TRUE(same(a.w, b.w));
-  EXPECT_TRUE(same(a.rho, b.rho));
-  EXPECT_EQ(a.id, b.id);
-  double moved = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) moved = std::max(moved, std::hypot(a.u[i], a.w[i]));
-  EXPECT_GT(moved, 0.5);  // the comparison is made on a flow, not on particles at rest
+  for (const sph::IntegratorType integrator : {sph::IntegratorType::symplectic, sph::IntegratorType::leapfrog, sph::IntegratorType::verlet}) {
+    c.solver.integrator = integrator;
+    const sph::Particles a = run(1), b = run(2);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_TRUE(same(a.x, b.x));
+    EXPECT_TRUE(same(a.z, b.z));
+    EXPECT_TRUE(same(a.u, b.u));
+    EXPECT_TRUE(same(a.w, b.w));
+    EXPECT_TRUE(same(a.rho, b.rho));
+    ASSERT_EQ(a.carried.size(), b.carried.size());
+    for (std::size_t k = 0; k < a.carried.size(); ++k) EXPECT_TRUE(same(a.carried[k], b.carried[k])) << k;
+    EXPECT_EQ(a.carried_dt, b.carried_dt);
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.carried.size(), integrator == sph::IntegratorType::symplectic ? 0u : integrator == sph::IntegratorType::verlet ? 3u : 5u);
+    double moved = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) moved = std::max(moved, std::hypot(a.u[i], a.w[i]));
+    EXPECT_GT(moved, 0.5);  // the comparison is made on a flow, not on particles at rest
+  }
+  omp_set_num_threads(saved);
 #endif
 }

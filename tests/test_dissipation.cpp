@@ -72,24 +72,35 @@ TEST(StandingWave, DecayMeasurementRecoversAKnownRateAndPeriod) {
   EXPECT_NEAR(d.energy_start / d.energy_linear, 1.0, 1e-3);
 }
 
-// The benchmark's coarse row (d/dx = 17, two periods) with the flume's scheme: the period
-// within 10 % of linear theory and a loss per period above the viscous one but bounded
-// (the table and what it means: docs/validation/dissipation.md).
-TEST(StandingWave, CoarseFlumeSchemeLossAndPeriod) {
+// The benchmark's coarse row (d/dx = 17, four periods) with the flume's scheme (h = 1.72 dx,
+// mDBC walls): the period within 2 % of linear theory and a loss per period above the viscous
+// one but below 6 % (h = 1.3 dx with dynamic walls loses 13 %: docs/validation/dissipation.md).
+// The one-evaluation leapfrog (sph/leapfrog_integrator.hpp) keeps that loss within 0.01 per
+// period and the period within 0.5 % at half the force evaluations.
+TEST(StandingWave, CoarseFlumeSchemeLossAndPeriodWithBothIntegrators) {
   cases::CaseConfig c = surfsph::testing::load_project_case("standing_wave.toml", {"sph.dx=0.02", "time.settle=0.5"});
   const cases::StandingWave w = cases::standing_wave(c);
-  c.t_end = 2 * w.period();
+  c.t_end = 4 * w.period();
   c.output.particles = false;
   c.coupling.gauges.gauges.clear();
   c.output.diagnostics_interval = w.period() / 80;
-  const Finished f = run(c);
-  const app::RunResult& r = f.result;
-  ASSERT_TRUE(r.completed()) << r.status;
-  const bench::StandingWaveDecay d = bench::standing_wave_decay(r, f.particles(), w, 1000.0, 9.81, 1.42);
-  std::printf("  d/dx = 17: loss %.3f per period, T/T_lin - 1 = %.4f, noise %.3f\n", d.loss_per_period, d.period / w.period() - 1, d.noise);
-  EXPECT_NEAR(d.period / w.period(), 1.0, 0.1);
-  EXPECT_GT(d.loss_per_period, 1 - std::exp(-w.decay_interior(1e-6) * w.period()));
-  EXPECT_LT(d.loss_per_period, 0.2);
+  auto measure = [&](sph::IntegratorType integrator) {
+    c.solver.integrator = integrator;
+    const Finished f = run(c);
+    EXPECT_TRUE(f.result.completed()) << f.result.status;
+    return std::make_pair(bench::standing_wave_decay(f.result, f.particles(), w, 1000.0, 9.81, 1.42), f.result.force_evaluations);
+  };
+  const auto [s, s_evals] = measure(sph::IntegratorType::symplectic);
+  const auto [l, l_evals] = measure(sph::IntegratorType::leapfrog);
+  std::printf("  d/dx = 17: loss per period %.4f (symplectic) %.4f (leapfrog), T/T_lin - 1 %.4f / %.4f, noise %.3f / %.3f, "
+              "force evaluations %lld / %lld\n", s.loss_per_period, l.loss_per_period, s.period / w.period() - 1,
+              l.period / w.period() - 1, s.noise, l.noise, (long long)s_evals, (long long)l_evals);
+  EXPECT_NEAR(s.period / w.period(), 1.0, 0.02);
+  EXPECT_GT(s.loss_per_period, 1 - std::exp(-w.decay_interior(1e-6) * w.period()));
+  EXPECT_LT(s.loss_per_period, 0.06);
+  EXPECT_NEAR(l.loss_per_period, s.loss_per_period, 0.01);
+  EXPECT_NEAR(l.period / s.period, 1.0, 0.005);
+  EXPECT_LT(double(l_evals), 0.55 * double(s_evals));
 }
 
 // Shifting moves a disordered lattice towards uniform particle concentration, and leaves the
@@ -194,11 +205,12 @@ TEST(Wavemaker, RepulsivePaddleMovesAndPushesTheWater) {
 // Dynamic and mDBC walls as thick as the kernel's reach from the fluid's first row pass; a
 // thinner one is named with the layers it needs (h = 1.72 dx: 2h = 3.44 dx, so 3 layers).
 TEST(Walls, ThinnerThanTheKernelSupportIsWarned) {
-  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml")).empty());  // h = 1.3 dx, 2 layers
-  const auto w = cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58"}));
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml")).empty());  // h = 1.72 dx, 4 layers
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.77", "boundary.layers=2"})).empty());
+  const auto w = cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"boundary.layers=2"}));
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("boundary.layers = 2"), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("use layers >= 3"), std::string::npos) << w[0];
-  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58", "boundary.layers=3"})).empty());
-  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"sph.dx_over_h=0.58", "boundary.type=\"repulsive\""})).empty());
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"boundary.layers=3"})).empty());
+  EXPECT_TRUE(cases::wall_warnings(surfsph::testing::load_project_case("sf05.toml", {"boundary.layers=2", "boundary.type=\"repulsive\""})).empty());
 }

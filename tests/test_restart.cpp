@@ -226,6 +226,35 @@ TEST(Restart, InterruptedAndExtendedRunsContinueExactly) {
   expect_identical_runs(ref, shorter);
 }
 
+// What the one-evaluation integrators carry between steps (the leapfrog's last rates,
+// Verlet's step n-1) travels in the checkpoint: a run stopped at 0.17 s and continued to
+// 0.3 s is bit-identical to one run straight through.
+class RestartIntegrator : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestartIntegrator, RunsContinueExactly) {
+  const std::string name = GetParam();
+  const std::string sets = kSets + " --set time.integrator='\"" + name + "\"'";
+  const fs::path ref = surfsph::testing::scratch_dir("restart_" + name + "_reference") / "run";
+  ASSERT_EQ(run_surfsph("run " + kCase + sets + " --out " + ref.string()).code, 0);
+  const fs::path part = surfsph::testing::scratch_dir("restart_" + name) / "run";
+  ASSERT_EQ(run_surfsph("run " + kCase + sets + " --set time.t_end=0.17 --out " + part.string()).code, 0);
+  const app::Checkpoint mid = app::read_checkpoint(part / "checkpoint.h5");
+  ASSERT_EQ(mid.particles.carried.size(), name == "verlet" ? 3u : 5u);
+  EXPECT_EQ(mid.particles.carried[0].size(), mid.particles.size());
+  if (name == "leapfrog") EXPECT_GT(mid.particles.carried_dt, 0.0);  // the step its carried rates allow
+  ASSERT_EQ(run_surfsph("run " + kCase + sets + " --restart " + part.string()).code, 0);
+  expect_identical_runs(ref, part);
+  const app::Checkpoint a = app::read_checkpoint(ref / "checkpoint.h5"), b = app::read_checkpoint(part / "checkpoint.h5");
+  EXPECT_EQ(a.particles.carried, b.particles.carried);
+  EXPECT_EQ(a.particles.carried_dt, b.particles.carried_dt);
+  nlohmann::json j;
+  std::ifstream(ref / "summary.json") >> j;
+  EXPECT_EQ(j["integrator"].get<std::string>(), name);
+  EXPECT_EQ(j["force_evaluations_per_step"].get<double>(), 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(OneEvaluation, RestartIntegrator, ::testing::Values("leapfrog", "verlet"));
+
 // A restart that would not continue the same run is bad input, and changes nothing.
 TEST(Restart, RefusesAnotherCaseOrAFolderWithoutCheckpoint) {
   const fs::path& ref = reference_run();
