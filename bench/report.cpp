@@ -261,6 +261,9 @@ void score_flume(Row& w, const std::filesystem::path& dir, double periods, doubl
       w.detail["H_b_m"] = rep.plunge->H_b_m;
       w.detail["H_b_error"] = rep.plunge->H_b_error;
       w.detail["plunge_episodes"] = rep.plunge->episodes.size();
+      // the scene's own error: where the wave breaks (G1's H stays in the detail)
+      w.error_name = "x_p_error_m";
+      w.error = rep.plunge->x_p_error_m;
     }
   } catch (const std::exception& e) {
     w.detail["waves_error"] = e.what();

@@ -11,7 +11,8 @@
 // terms (viscosity, diffusion, continuity) see the predicted state, which is second order
 // (for the acoustic pair rho-u the scheme is the midpoint rule's Taylor twin, as stable as
 // the predictor-corrector's). The first step, and the first after a rollback, evaluate at
-// the start as well.
+// the start as well. Shifting and the Shepard filter act after a step's evaluation: the next
+// step's first kick then uses rates of the state before them.
 #include "sph/integrator.hpp"
 
 namespace surfsph::sph {

@@ -1,5 +1,5 @@
 #pragma once
-// Verlet time stepping as in DualSPHysics (Monaghan 1989; Crespo et al. 2015, eq. 28-30),
+// Verlet time stepping as in DualSPHysics (Crespo et al. 2015),
 // one force evaluation per step, the rates a^n, ρ̇^n taken at step n's state:
 //   u^{n+1} = u^{n-1} + 2Δt a^n,  r^{n+1} = r^n + Δt (u^n + x̂^n) + Δt²/2 a^n,
 //   rho^{n+1} = rho^{n-1} + 2Δt ρ̇^n,

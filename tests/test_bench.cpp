@@ -80,7 +80,9 @@ TEST(Bench, QuickReportEndToEnd) {
     const nlohmann::json* flume = find_run(runs, "flume", v, 0.34 / 8);
     ASSERT_TRUE(flume) << v;
     EXPECT_GE((*flume)["detail"]["G1_waves"].get<int>(), 1) << v;
-    EXPECT_LT((*flume)["error"].get<double>(), 0.3) << v;
+    EXPECT_LT((*flume)["detail"]["G1_H_error"].get<double>(), 0.3) << v;
+    // the row's error is the plunge point's where the run resolved one, else G1's H
+    EXPECT_EQ((*flume)["error_name"].get<std::string>(), (*flume)["detail"].contains("x_p_error_m") ? "x_p_error_m" : "G1_H_error") << v;
   }
   // the PNG: error against cost
   const surfsph::viz::Image png = surfsph::viz::read_png(out / "speed_error.png");
