@@ -48,7 +48,7 @@ CaseEstimate estimate(const cases::CaseConfig& c) {
   e.c0 = c.solver.c0;
   e.dt = estimate_dt(c);
   e.steps = std::ceil((c.settle + c.t_end) / e.dt);
-  e.force_evaluations = (c.solver.integrator == sph::IntegratorType::symplectic ? 2.0 : 1.0) * e.steps * double(e.fluid + e.walls);
+  e.force_evaluations = double(sph::evaluations_per_step(c.solver.integrator)) * e.steps * double(e.fluid + e.walls);
   e.rate = expected_rate(c.solver);
   e.wall_s = e.force_evaluations / e.rate;
   return e;

@@ -11,6 +11,8 @@ enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
 enum class WallType { dynamic, repulsive, mdbc };
 enum class ShiftingType { none, sun2017 };
 enum class IntegratorType { symplectic, leapfrog, verlet };
+// force evaluations per step (sph/integrator.hpp)
+inline int evaluations_per_step(IntegratorType i) { return i == IntegratorType::symplectic ? 2 : 1; }
 inline const char* integrator_name(IntegratorType i) {
   return i == IntegratorType::leapfrog ? "leapfrog" : i == IntegratorType::verlet ? "verlet" : "symplectic";
 }

@@ -24,7 +24,6 @@ class Integrator {
   // follow `paddle` (if given) exactly at each stage's time. Returns the step taken.
   virtual double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
                       const PistonMotion* paddle) = 0;
-  virtual int evaluations_per_step() const = 0;
   // Drops what the integrator carries from step to step in P (after a rollback).
   static void forget_history(Particles& P) { P.carried.clear(); P.carried_dt = 0; }
   // Fluid velocities were scaled by `factor` (settling): the same for velocities it carries.

@@ -22,7 +22,6 @@ class LeapfrogIntegrator : public Integrator {
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
               const PistonMotion* paddle) override;
-  int evaluations_per_step() const override { return 1; }
 
  private:
   void carry(Particles& P, double dt);

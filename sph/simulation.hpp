@@ -65,7 +65,7 @@ class Simulation {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }
-  std::int64_t force_evaluations() const { return integrator_->evaluations_per_step() * steps_; }
+  std::int64_t force_evaluations() const { return evaluations_per_step(cfg_.integrator) * steps_; }
   // Steps that re-sorted the particles between their two stages (a particle outran the skin).
   std::int64_t mid_step_sorts() const { return integrator_->mid_step_sorts(); }
 

@@ -15,7 +15,6 @@ class SymplecticIntegrator : public Integrator {
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
               const PistonMotion* paddle) override;
-  int evaluations_per_step() const override { return 2; }
 };
 
 }  // namespace surfsph::sph

@@ -17,7 +17,6 @@ class VerletIntegrator : public Integrator {
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
               const PistonMotion* paddle) override;
-  int evaluations_per_step() const override { return 1; }
   void scale_carried_velocities(Particles& P, double factor) const override;
 };
 
