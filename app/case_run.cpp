@@ -739,6 +739,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["steps"] = r.steps;
   j["settle"] = {{"simulated_s", cfg_.settle}, {"steps", r.settle_steps}};
   j["force_evaluations_per_step"] = r.steps > 0 ? double(r.force_evaluations) / double(r.steps) : 0.0;
+  j["force_limited_fraction"] = sim_->force_limited_fraction();  // steps bound by sqrt(h/|a|), not by sound and viscosity
   j["particles"] = {{"fluid", r.fluid}, {"walls", r.walls}, {"total", r.particles}};
   j["particle_steps_per_s"] = r.particle_steps_per_s();
   j["force_evaluations_per_s"] = r.force_evaluations_per_s();
@@ -754,6 +755,7 @@ void CaseRun::write_summary(const RunResult& r) const {
   j["particles_lost"] = r.lost;
   j["lost_file"] = "lost.csv";
   j["fluid_outside_tank_max"] = r.outside_tank_max;
+  j["fluid_put_back_from_walls"] = sim_->put_back_from_walls();  // corrections by boundary.keep_fluid_out (this process)
   j["max_speed_end_m_per_s"] = r.end.u_max;
   if (!r.front.t.empty()) j["front_file"] = "front.csv";
   if (cfg_.breaking.enabled) j["breaking_file"] = "breaking.csv";

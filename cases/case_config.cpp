@@ -707,6 +707,9 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
                      "use it: without it the wall densities, extrapolated from the fluid's, feed its density noise back and still "
                      "water turns unstable within 0.2 s");
     g.wall_layers = static_cast<int>(b.integer("layers", 1, 8, 2));
+    s.keep_fluid_out = b.boolean("keep_fluid_out", s.wall == sph::WallType::mdbc);
+    if (s.keep_fluid_out && s.wall != sph::WallType::mdbc)
+      b.fail("keep_fluid_out", "applies only with type = \"mdbc\" (the walls whose particles know where their surface is)");
     s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
     if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");
     if (s.wall_spacing < 0.1 * s.dx) b.fail("repulsive_spacing", "must be at least dx/10 (it sets the number of wall particles)");

@@ -170,6 +170,10 @@ Scene build_scene(const CaseConfig& c) {
     for (std::size_t a = scene.fluid; a < P.size(); ++a)
       if (P.x[a] < on_paddle && P.z[a] > z_bed0 + 1e-9) P.moving[a] = 1;
     if (dynamic) {
+      // the bed under the paddle's corner is bed the paddle slides over: its ghosts mirror
+      // across the bed line, not through the corner point (which moves with the paddle)
+      for (std::size_t a = scene.fluid; a < P.size(); ++a)
+        if (P.x[a] < 0.0 && P.z[a] < z_bed0) { P.nx[a] = 0.0; P.nz[a] = 2.0 * (z_bed0 - P.z[a]); }
       const int n_back = static_cast<int>(std::ceil((g.paddle_reach + dx) / dx)) + layers;
       for (int k = 0; k < layers; ++k)
         for (int i = 0; i < n_back; ++i) {

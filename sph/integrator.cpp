@@ -16,6 +16,8 @@ double Integrator::evaluate(Particles& P, grid::CellList& cells, Scheme& scheme)
   adopt_stress(P, rates_);
   if (cfg_.fixed_dt > 0.0) return cfg_.fixed_dt;
   const double dt_f = rates_.acc_max > 0 ? std::sqrt(cfg_.h / rates_.acc_max) : 1e30;
+  ++evaluations_;
+  force_limited_ += dt_f < rates_.dt_cv_min;
   return cfg_.cfl * std::min(dt_f, rates_.dt_cv_min);
 }
 

@@ -37,6 +37,10 @@ class Integrator {
   const State& state_before() const { return s0_; }
   // Steps that re-sorted the particles between two stages (a particle outran the skin).
   std::int64_t mid_step_sorts() const { return mid_step_sorts_; }
+  // Evaluations whose step was bound by the force criterion sqrt(h/|a|) rather than the
+  // sound-and-viscosity one (where the step goes at fine resolution).
+  std::int64_t force_limited_evaluations() const { return force_limited_; }
+  std::int64_t evaluations() const { return evaluations_; }  // by this integrator (not restored ones)
 
  protected:
   // Sorts, sets the walls and evaluates the scheme at P's state; returns the step size the
@@ -58,6 +62,7 @@ class Integrator {
   bool resorted_ = false;
   std::vector<double> scratch_;
   std::int64_t mid_step_sorts_ = 0;
+  std::int64_t force_limited_ = 0, evaluations_ = 0;
 };
 
 std::unique_ptr<Integrator> make_integrator(const SolverConfig& cfg);

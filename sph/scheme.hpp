@@ -29,6 +29,10 @@ class Scheme {
   // Particle vorticity ω_a = Σ_b V_b [w_ab ∂W/∂x_a - u_ab ∂W/∂z_a] (SPEC §2) over fluid
   // neighbours, with the kernel-gradient correction (vorticity_bonet_lok1999.hpp).
   virtual void vorticity(const Particles& P, const grid::CellList& cells, std::vector<double>& omega) = 0;
+  // Puts fluid particles found behind a wall's surface back on it (wall_containment.hpp), where
+  // the boundary treatment has such a surface (mDBC); returns how many it moved. `cells` must
+  // be in P's order (built at the last evaluation, the particles moved within its skin since).
+  virtual int keep_fluid_out_of_walls(Particles&, const grid::CellList&) { return 0; }
   virtual double support() const = 0;
   // Whether wall particles' densities follow continuity (dynamic walls); otherwise the
   // integrator leaves them as they are (repulsive: rho0; mDBC: set by prepare_walls).

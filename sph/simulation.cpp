@@ -26,6 +26,7 @@ const StepReport& Simulation::step() {
   last_dt_ = integrator_->step(P_, cells_, *scheme_, time_, steps_, paddle_ ? &*paddle_ : nullptr);
   time_ += last_dt_;
   ++steps_;
+  if (cfg_.keep_fluid_out) put_back_ += scheme_->keep_fluid_out_of_walls(P_, cells_);
   cells_current_ = false;
   if (cfg_.density == DensityTreatment::shepard && steps_ % cfg_.shepard_period == 0)
     scheme_->shepard_filter(P_, current_cells());

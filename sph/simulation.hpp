@@ -68,6 +68,13 @@ class Simulation {
   std::int64_t force_evaluations() const { return evaluations_per_step(cfg_.integrator) * steps_; }
   // Steps that re-sorted the particles between their two stages (a particle outran the skin).
   std::int64_t mid_step_sorts() const { return integrator_->mid_step_sorts(); }
+  // Fluid particles put back on a wall's surface (boundary.keep_fluid_out), by this process.
+  std::int64_t put_back_from_walls() const { return put_back_; }
+  // The share of this process's evaluations whose step the force criterion bound.
+  double force_limited_fraction() const {
+    const auto n = integrator_->evaluations();
+    return n > 0 ? double(integrator_->force_limited_evaluations()) / double(n) : 0.0;
+  }
 
   const Particles& particles() const { return P_; }
   Particles& particles() { return P_; }
@@ -96,6 +103,7 @@ class Simulation {
   TaitEos eos_;
   double time_ = 0, last_dt_ = 0;
   std::int64_t steps_ = 0;
+  std::int64_t put_back_ = 0;
   bool cells_current_ = false;
   std::vector<std::uint8_t> skip_;  // scratch, kept to avoid allocating in the step loop
   std::vector<int> order_;

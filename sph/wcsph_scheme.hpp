@@ -15,6 +15,7 @@
 #include "sph/scheme.hpp"
 #include "sph/shifting_sun2017.hpp"
 #include "sph/vorticity_bonet_lok1999.hpp"
+#include "sph/wall_containment.hpp"
 
 namespace surfsph::sph {
 
@@ -86,7 +87,49 @@ class WcsphScheme final : public Scheme {
   }
 
   void prepare_walls(Particles& P, const grid::CellList& cells) override {
-    if constexpr (Wall::walls_from_ghosts) wall_.set_wall_densities(P, cells, kernel_);
+    if constexpr (Wall::walls_from_ghosts) {
+      const int n = static_cast<int>(P.size());
+      fluid_.resize(n);
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < n; ++a) fluid_[a] = P.kind[a] == Kind::fluid ? 1.0 : 0.0;
+      wall_.set_wall_densities(P, fluid_.data(), cells, kernel_);
+    }
+  }
+
+  int keep_fluid_out_of_walls(Particles& P, const grid::CellList& cells) override {
+    int moved = 0;
+    if constexpr (Wall::walls_from_ghosts) {
+      if (!cells.in_order()) throw std::logic_error("WcsphScheme::keep_fluid_out_of_walls: the particles are not in the cell list's order");
+      const int indexed = static_cast<int>(cells.indexed()), nx = cells.nx(), nz = cells.nz();
+      // cells with a wall particle: a fluid particle with none in the 5 x 5 cells around it
+      // (its whole candidate area) skips the search
+      wall_cell_.assign(static_cast<std::size_t>(nx) * nz, 0);
+      for (int b = 0; b < indexed; ++b)
+        if (P.kind[b] == Kind::wall) wall_cell_[cells.cell_at(b)] = 1;
+      const double r2_max = r2_max_;
+#pragma omp parallel for schedule(static) reduction(+ : moved)
+      for (int a = 0; a < indexed; ++a) {
+        if (P.kind[a] != Kind::fluid) continue;
+        const int c = cells.cell_at(a), cx = c % nx, cz = c / nx;
+        bool near = false;
+        for (int jz = std::max(cz - 2, 0); jz <= std::min(cz + 2, nz - 1); ++jz)
+          for (int jx = std::max(cx - 2, 0); jx <= std::min(cx + 2, nx - 1); ++jx) near |= wall_cell_[jz * nx + jx] != 0;
+        if (!near) continue;
+        int nearest = -1;
+        double best = r2_max;
+        const grid::CellList::Rows rows = cells.rows_of(c);
+        for (int k = 0; k < rows.count; ++k)
+          for (int b = rows.first[k]; b < rows.last[k]; ++b) {
+            if (P.kind[b] != Kind::wall) continue;
+            const double rx = P.x[a] - P.x[b], rz = P.z[a] - P.z[b], r2 = rx * rx + rz * rz;
+            if (r2 < best) { best = r2; nearest = b; }
+          }
+        if (nearest < 0) continue;
+        const int b = nearest;
+        moved += WallContainment::apply(P.x[a], P.z[a], P.u[a], P.w[a], P.x[b], P.z[b], P.nx[b], P.nz[b], P.u[b], P.w[b]);
+      }
+    }
+    return moved;
   }
 
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
@@ -407,6 +450,7 @@ class WcsphScheme final : public Scheme {
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
+  std::vector<std::uint8_t> wall_cell_;  // keep_fluid_out_of_walls: cells holding a wall particle
 };
 
 }  // namespace surfsph::sph

@@ -18,6 +18,7 @@
 #include "sph/eos_tait.hpp"
 #include "sph/scheme.hpp"
 #include "sph/simulation.hpp"
+#include "sph/wall_containment.hpp"
 #include "testing.hpp"
 
 using namespace surfsph;
@@ -84,9 +85,51 @@ TEST(Mdbc, WallDensityIsTheLinearExtrapolationOfTheFluids) {
 // needs, 2 s after the case's settling, as StillTank.StaysStillShortVersion): the still-tank criteria of issue 2, and the bed's
 // wall particles at the hydrostatic pressure of their own depth, which mDBC's extrapolation
 // gives them (dynamic walls take whatever pressure holds the fluid up).
+// A fluid particle behind an mDBC wall's surface (half-way from a wall particle b to its ghost
+// node r_b + n_b) goes back onto it and keeps only the velocity, relative to the wall's, that
+// leaves the wall; one in front of the surface is untouched.
+TEST(WallContainment, PutsFluidBehindTheSurfaceBackOnIt) {
+  const double dx = 0.01;
+  double x = 0.3 * dx, z = -0.2 * dx, u = 1.0, w = -2.0;  // under a flat bed's surface z = 0
+  EXPECT_TRUE(sph::WallContainment::apply(x, z, u, w, 0.0, -0.5 * dx, 0.0, dx, 0.0, 0.0));
+  EXPECT_DOUBLE_EQ(x, 0.3 * dx);
+  EXPECT_NEAR(z, 0.0, 1e-18);
+  EXPECT_DOUBLE_EQ(u, 1.0);
+  EXPECT_DOUBLE_EQ(w, 0.0);
+  // the same from a fourth-layer particle (3.5 dx under the surface, its ghost 3.5 dx above)
+  x = 0.3 * dx, z = -0.2 * dx, u = 1.0, w = -2.0;
+  EXPECT_TRUE(sph::WallContainment::apply(x, z, u, w, 0.2 * dx, -3.5 * dx, 0.0, 7.0 * dx, 0.0, 0.0));
+  EXPECT_NEAR(z, 0.0, 1e-17);
+  EXPECT_DOUBLE_EQ(w, 0.0);
+  x = 0.0, z = 0.1 * dx, u = 0.0, w = -2.0;  // in front: untouched
+  EXPECT_FALSE(sph::WallContainment::apply(x, z, u, w, 0.0, -0.5 * dx, 0.0, dx, 0.0, 0.0));
+  EXPECT_EQ(z, 0.1 * dx);
+  EXPECT_EQ(w, -2.0);
+  // a paddle at x = 0 moving at 0.3 m/s: a particle behind it slower than the paddle takes its
+  // normal speed; one leaving it faster keeps its own
+  x = -0.1 * dx, z = 0.1, u = 0.1, w = 0.05;
+  EXPECT_TRUE(sph::WallContainment::apply(x, z, u, w, -0.5 * dx, 0.1, dx, 0.0, 0.3, 0.0));
+  EXPECT_NEAR(x, 0.0, 1e-18);
+  EXPECT_DOUBLE_EQ(u, 0.3);
+  EXPECT_DOUBLE_EQ(w, 0.05);
+  x = -0.1 * dx, z = 0.1, u = 0.5, w = 0.0;
+  EXPECT_TRUE(sph::WallContainment::apply(x, z, u, w, -0.5 * dx, 0.1, dx, 0.0, 0.3, 0.0));
+  EXPECT_DOUBLE_EQ(u, 0.5);
+  // a 1:20 slope: the correction is along its normal, and leaves the tangential velocity
+  const double nx = -1.0 / std::sqrt(401.0), nz = 20.0 / std::sqrt(401.0);
+  x = 5.0, z = 0.0, u = 1.0, w = -1.0;
+  const double xb = 5.0 - 0.5 * dx * nx, zb = 0.01 - 0.5 * dx * nz;  // b's surface point: (5, 0.01)
+  const double ut = u * nz - w * nx;                                  // the tangential speed before
+  EXPECT_TRUE(sph::WallContainment::apply(x, z, u, w, xb, zb, dx * nx, dx * nz, 0.0, 0.0));
+  EXPECT_NEAR((x - 5.0) * nx + (z - 0.01) * nz, 0.0, 1e-15);
+  EXPECT_NEAR(u * nx + w * nz, 0.0, 1e-15);
+  EXPECT_NEAR(u * nz - w * nx, ut, 1e-15);
+}
+
 TEST(Mdbc, StillTankStaysStillWithHydrostaticWalls) {
   cases::CaseConfig c = surfsph::testing::load_project_case("still_tank.toml");
   c.solver.wall = sph::WallType::mdbc;
+  c.solver.keep_fluid_out = true;  // as for case files with mdbc: still water never needs it
   c.solver.density = sph::DensityTreatment::fourtakas2019;
   c.t_end = 2.0;
   c.output.diagnostics_interval = 0.01;
@@ -122,6 +165,7 @@ TEST(Mdbc, StillTankStaysStillWithHydrostaticWalls) {
               100 * p_err, 100 * u_max / std::sqrt(g * d), 100 * worst);
   EXPECT_GE(bed, 50);
   EXPECT_LT(worst, 0.03);
+  EXPECT_EQ(run.simulation().put_back_from_walls(), 0);
 }
 
 // The dam break's impact on the downstream wall (10 mm, to t = 0.8 s, T = 4.6): dynamic
