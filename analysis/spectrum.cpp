@@ -1,11 +1,10 @@
 #include "analysis/spectrum.hpp"
 
-#include <fftw3.h>
-
 #include <cmath>
-#include <memory>
 #include <numbers>
 #include <stdexcept>
+
+#include "analysis/fftw_plan.hpp"
 
 namespace surfsph::analysis {
 
@@ -14,29 +13,6 @@ double Spectrum::variance() const {
   for (double p : psd) s += p * df;
   return s;
 }
-
-namespace {
-// FFTW's plans and buffers, freed on every path out
-struct FftwPlan {
-  double* in = nullptr;
-  fftw_complex* out = nullptr;
-  fftw_plan plan = nullptr;
-  explicit FftwPlan(int n) {
-    in = fftw_alloc_real(std::size_t(n));
-    out = fftw_alloc_complex(std::size_t(n / 2 + 1));
-    if (!in || !out) throw std::bad_alloc();
-    plan = fftw_plan_dft_r2c_1d(n, in, out, FFTW_ESTIMATE);  // ESTIMATE: cheap to plan, never touches the input
-    if (!plan) throw std::runtime_error("FFTW could not plan a transform of " + std::to_string(n) + " points");
-  }
-  ~FftwPlan() {
-    if (plan) fftw_destroy_plan(plan);
-    fftw_free(out);
-    fftw_free(in);
-  }
-  FftwPlan(const FftwPlan&) = delete;
-  FftwPlan& operator=(const FftwPlan&) = delete;
-};
-}  // namespace
 
 Spectrum welch_psd(const std::vector<double>& y, double fs, int segment) {
   if (!(fs > 0)) throw std::invalid_argument("welch_psd: the sampling frequency must be > 0");
@@ -59,7 +35,7 @@ Spectrum welch_psd(const std::vector<double>& y, double fs, int segment) {
     for (int i = 0; i < n; ++i) mean += std::isfinite(y[start + i]) ? y[start + i] : 0.0;
     mean /= n;
     for (int i = 0; i < n; ++i) p.in[i] = ((std::isfinite(y[start + i]) ? y[start + i] : 0.0) - mean) * window[i];
-    fftw_execute(p.plan);
+    p.execute();
     for (int m = 0; m <= half; ++m) {
       const double re = p.out[m][0], im = p.out[m][1];
       const double c = (m == 0 || m == half) ? 1.0 : 2.0;

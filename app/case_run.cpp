@@ -123,8 +123,7 @@ void CaseRun::set_up() {
     if (cfg_.initial.standing_wave && settle_failure_.empty()) start_standing_wave();
   }
   if (cfg_.wavemaker.enabled) {
-    const cases::WavemakerConfig& w = cfg_.wavemaker;
-    sim_->set_paddle(sph::PistonMotion::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods));
+    sim_->set_paddle(cases::paddle_motion(cfg_.wavemaker, cfg_.solver.g));
   }
 }
 

@@ -57,14 +57,30 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
   std::printf("                 about %.3g s of wall time at %.2g force evaluations/s (2 cores, this scheme)\n", e.wall_s, e.rate);
   for (const std::string& w : cases::lattice_warnings(c)) std::printf("  warning        %s\n", w.c_str());
   for (const std::string& w : cases::wall_warnings(c)) std::printf("  warning        %s\n", w.c_str());
-  if (c.wavemaker.enabled) {
+  if (c.wavemaker.enabled && c.wavemaker.spectrum == cases::WaveSpectrum::jonswap) {
+    const cases::WavemakerConfig& w = c.wavemaker;
+    const sph::JonswapSea& sea = w.sea;
+    const sph::JonswapComponents jc = sph::jonswap_components(sea);
+    const sph::PistonMotion m = cases::paddle_motion(w, c.solver.g);
+    double x2 = 0;
+    for (const sph::PistonComponent& p : m.components) x2 += 0.5 * p.amplitude * p.amplitude;
+    const double k = sph::wavenumber(sea.tp, w.depth, c.solver.g);
+    std::printf("  wavemaker      piston, JONSWAP sea Hm0 = %.4g m, Tp = %.4g s, gamma = %.3g (DNV normalisation), d = %.4g m: kp d = %.4g, Lp = %.4g m\n",
+                sea.hm0, sea.tp, sea.gamma, w.depth, k * w.depth, 2 * M_PI / k);
+    std::printf("                 %d components over %.4g-%.4g Hz (df = %.3g Hz: repeats after %.4g s), random phases, seed %llu; amplitudes x %.4g to put the band's m0 at (Hm0/4)^2\n",
+                sea.components, sea.f_min_factor / sea.tp, sea.f_max_factor / sea.tp, jc.df, 1 / jc.df,
+                static_cast<unsigned long long>(sea.seed), jc.scale);
+    std::printf("                 first order; paddle rms excursion %.4g m, bound %.4g m (sum of the strokes); ramp over %.3g Tp\n", std::sqrt(x2),
+                m.max_excursion(), w.ramp_periods);
+    std::printf("                 Ursell number Hm0 Lp^2/d^3 = %.3g (second-order Stokes theory holds below 26.3)\n", w.ursell);
+  } else if (c.wavemaker.enabled) {
     const cases::WavemakerConfig& w = c.wavemaker;
     const double k = sph::wavenumber(w.period, w.depth, c.solver.g);
-    const sph::PistonMotion m = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods);
+    const sph::PistonMotion m = cases::paddle_motion(w, c.solver.g);
     std::printf("  wavemaker      piston, T = %.4g s, d = %.4g m: k = %.4g 1/m, kd = %.4g, L = %.4g m, H/S = %.4g\n", w.period, w.depth,
                 k, k * w.depth, 2 * M_PI / k, sph::piston_transfer(k * w.depth));
     std::printf("                 H = %.4g m, stroke S = %.4g m%s, ramp over %.3g periods\n", w.height, w.stroke,
-                w.second_order ? (", Madsen second-order amplitude " + std::to_string(m.a2) + " m").c_str() : " (first order)",
+                w.second_order ? (", Madsen second-order amplitude " + std::to_string(m.components[1].amplitude) + " m").c_str() : " (first order)",
                 w.ramp_periods);
     std::printf("                 Ursell number H L^2/d^3 = %.3g (second-order Stokes theory holds below 26.3)\n", w.ursell);
   }

@@ -13,11 +13,15 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "analysis/irregular.hpp"
 #include "analysis/overturn.hpp"
+#include "analysis/reflection.hpp"
+#include "analysis/spectrum.hpp"
 #include "analysis/waves.hpp"
 #include "app/checkpoint.hpp"
 #include "app/report_format.hpp"
 #include "cases/case_config.hpp"
+#include "sph/jonswap_spectrum.hpp"
 #include "sph/piston_wavemaker.hpp"
 #include "grid/series_file.hpp"
 #include "viz/display.hpp"
@@ -95,6 +99,19 @@ PlungeReport plunge_report(const cases::CaseConfig& c, const std::vector<analysi
   return p;
 }
 
+// Welch segment for a record of n samples at fs of a sea with peak period tp: 16 tp, at most
+// half the record (three half-overlapping segments), even.
+int segment_samples(std::size_t n, double fs, double tp) {
+  const double want = std::min(16.0 * tp * fs, 0.5 * double(n));
+  return std::max(8, 2 * int(want / 2));
+}
+
+// The generated sea's density on the band, 0 outside (sph/jonswap_spectrum.hpp).
+double target_density(const cases::WavemakerConfig& w, double scale2, double f) {
+  const double f_lo = w.sea.f_min_factor / w.sea.tp, f_hi = w.sea.f_max_factor / w.sea.tp;
+  return f < f_lo || f > f_hi ? 0.0 : scale2 * sph::jonswap_density(f, w.sea.hm0, w.sea.tp, w.sea.gamma);
+}
+
 }  // namespace
 
 std::vector<analysis::OverturnSample> read_breaking_csv(const std::filesystem::path& file) {
@@ -169,6 +186,17 @@ double statistics_start(const cases::CaseConfig& c, double period, double warmup
   return period * std::ceil((warmup_periods * period + travel_time(c, period, x)) / period - 1e-9);
 }
 
+double flat_bed_end(const cases::Geometry& g) {
+  if (g.bed.empty()) return g.tank_length;
+  const double z0 = g.bed.front()[1];
+  double x = g.bed.front()[0];
+  for (const auto& p : g.bed) {
+    if (std::abs(p[1] - z0) > 1e-9) break;
+    x = p[0];
+  }
+  return x;
+}
+
 WavesReport waves_command(const WavesRequest& request) {
   const std::filesystem::path& run = request.run;
   const auto h5_file = run / "gauges.h5", case_file = run / "case.toml";
@@ -193,8 +221,14 @@ WavesReport waves_command(const WavesRequest& request) {
     throw cases::CaseError(h5_file.string() + ": the series ends at t = " + csv_number(t_end) + " s, before the warm-up of " +
                            csv_number(request.warmup_periods) + " periods (" + csv_number(t_start) + " s) is over");
 
+  const bool irregular = c.wavemaker.enabled && c.wavemaker.spectrum == cases::WaveSpectrum::jonswap;
+  const double f_lo = irregular ? c.wavemaker.sea.f_min_factor / period : 0, f_hi = irregular ? c.wavemaker.sea.f_max_factor / period : 0;
+  const double dt_gauge = c.coupling.gauges.interval > 0 ? c.coupling.gauges.interval : 0.01;
+  const double x_toe = flat_bed_end(c.geometry), d0 = swl - c.geometry.bed_z(0.0);
+  const sph::JonswapComponents sea_components = irregular ? sph::jonswap_components(c.wavemaker.sea) : sph::JonswapComponents{};
   std::vector<analysis::WaveStats> stats;
   std::vector<std::vector<double>> crests_t;
+  std::vector<std::vector<double>> series_t, series_eta;  // per gauge, for the reflection
   for (const std::string& name : names) {
     const std::string grp = "gauges/" + name;
     std::vector<double> kernel = h5.read(grp + "/eta_kernel").values, top = h5.read(grp + "/eta_top").values;
@@ -235,9 +269,36 @@ WavesReport waves_command(const WavesRequest& request) {
     gw.H_over_d = gw.d_m > 0 ? s.H_mean / gw.d_m : nan;
     gw.T_m_s = s.T_mean;
     gw.front_angle_deg = front.median_deg;
-    gw.a2_over_a1 = harm[1] > 0 ? harm[2] / harm[1] : nan;
+    gw.a2_over_a1 = harm[1] > 0 && !irregular ? harm[2] / harm[1] : nan;  // no one frequency in a sea
+    if (irregular) {
+      GaugeIrregular gi;
+      gi.Hm0_m = gi.Tp_s = gi.Tm01_s = gi.Tm02_s = gi.Hm0_linear_m = gi.Tp_linear_s = nan;
+      gi.H13_m = analysis::significant_height(s);
+      const std::vector<double> u = t.empty() || !(t.back() > t0) ? std::vector<double>{}
+                                                                  : analysis::resample_uniform(t, eta, t0, t.back(), dt_gauge);
+      if (u.size() >= 16) {
+        const int seg = segment_samples(u.size(), 1 / dt_gauge, period);
+        gi.spectrum = analysis::welch_psd(u, 1 / dt_gauge, seg);
+        const analysis::IrregularStats is = analysis::irregular_stats(gi.spectrum, f_lo, f_hi);
+        gi.Hm0_m = is.Hm0, gi.Tp_s = is.Tp, gi.Tm01_s = is.Tm01, gi.Tm02_s = is.Tm02;
+        // on the flat bed: the generated sea of linear theory at this x over the same window
+        // (the same phases, so the same record up to what the flume and the solver do to it)
+        if (gw.x_m <= x_toe + 1e-9 && std::abs(gw.d_m - d0) < 1e-6) {
+          std::vector<double> lin(u.size(), 0.0);
+          for (const sph::WaveComponent& wc : sea_components.components) {
+            const double w = 2 * std::numbers::pi * wc.f, k = sph::wavenumber(1 / wc.f, d0, g);
+            for (std::size_t j = 0; j < lin.size(); ++j) lin[j] += wc.amplitude * std::cos(w * (t0 + double(j) * dt_gauge) - k * gw.x_m + wc.phase);
+          }
+          const analysis::IrregularStats il = analysis::irregular_stats(analysis::welch_psd(lin, 1 / dt_gauge, seg), f_lo, f_hi);
+          gi.Hm0_linear_m = il.Hm0, gi.Tp_linear_s = il.Tp;
+        }
+      }
+      report.irregular.push_back(std::move(gi));
+    }
     report.gauges.push_back(gw);
     stats.push_back(s);
+    series_t.push_back(t);
+    series_eta.push_back(eta);
   }
   // sorted by x (the file lists gauges by name: G10 before G2)
   std::vector<std::size_t> order(report.gauges.size());
@@ -246,9 +307,65 @@ WavesReport waves_command(const WavesRequest& request) {
   {
     std::vector<GaugeWaves> gs;
     std::vector<analysis::WaveStats> ss;
-    for (std::size_t i : order) gs.push_back(report.gauges[i]), ss.push_back(stats[i]);
+    std::vector<GaugeIrregular> gi;
+    std::vector<std::vector<double>> st, se;
+    for (std::size_t i : order) {
+      gs.push_back(report.gauges[i]), ss.push_back(stats[i]);
+      st.push_back(std::move(series_t[i])), se.push_back(std::move(series_eta[i]));
+      if (irregular) gi.push_back(std::move(report.irregular[i]));
+    }
     report.gauges = std::move(gs);
     stats = std::move(ss);
+    report.irregular = std::move(gi);
+    series_t = std::move(st);
+    series_eta = std::move(se);
+  }
+
+  // incident and reflected waves at the gauges on the flat bed (waves_command.hpp)
+  {
+    const double z0 = c.geometry.bed_z(0.0);
+    std::vector<std::size_t> use;
+    for (std::size_t i = 0; i < report.gauges.size(); ++i) {
+      const GaugeWaves& gw = report.gauges[i];
+      if (gw.x_m >= 2 * d0 && gw.x_m <= x_toe + 1e-9 && std::abs(swl - gw.d_m - z0) < 1e-6) use.push_back(i);
+    }
+    if (use.size() >= 2 && d0 > 0) {
+      ReflectionReport r;
+      r.x_toe_m = x_toe, r.depth_m = d0, r.irregular = irregular;
+      for (std::size_t i : use) r.gauges.push_back(report.gauges[i].gauge), r.x_m.push_back(report.gauges[i].x_m);
+      // after the reflection off the shoreline has come back past the gauges
+      const double to_shore = travel_time(c, period, c.geometry.tank_length);
+      r.t_start_s = period * std::ceil((request.warmup_periods * period + 2 * to_shore - travel_time(c, period, r.x_m.front())) / period - 1e-9);
+      std::size_t n = series_t[use.front()].size();
+      for (std::size_t i : use) n = std::min(n, series_t[i].size());
+      const std::vector<double> t = head(series_t[use.front()], n);
+      std::vector<std::vector<double>> eta;
+      for (std::size_t i : use) eta.push_back(head(series_eta[i], n));
+      const double t_last = t.empty() ? nan : t.back();
+      try {
+        if (!irregular) {
+          if (!(t_last - r.t_start_s >= 3 * period - 1e-6)) throw std::invalid_argument("fewer than 3 periods after the reflection's return");
+          const double k = sph::wavenumber(period, d0, g);
+          const analysis::RegularReflection rr = analysis::reflection_regular(r.x_m, t, eta, 1 / period, k, r.t_start_s);
+          r.method = rr.method, r.H_incident_m = rr.H_incident, r.H_reflected_m = rr.H_reflected, r.Kr = rr.Kr;
+          r.conditioning = rr.conditioning;
+        } else {
+          std::vector<std::vector<double>> u;
+          for (const auto& e : eta) u.push_back(analysis::resample_uniform(t, e, r.t_start_s, t_last, dt_gauge));
+          const double fs = 1 / dt_gauge;
+          const int seg = segment_samples(u[0].size(), fs, period);
+          if (double(u[0].size()) < 8 * period * fs) throw std::invalid_argument("fewer than 8 peak periods after the reflection's return");
+          const analysis::IrregularReflection ir = analysis::reflection_irregular(
+              r.x_m, u, fs, seg, f_lo, f_hi, [&](double f) { return sph::wavenumber(1 / f, d0, g); });
+          r.method = ir.method, r.H_incident_m = ir.Hm0_incident, r.H_reflected_m = ir.Hm0_reflected, r.Kr = ir.Kr;
+          r.f_lo_Hz = f_lo, r.f_hi_Hz = f_hi, r.excluded_Hz = ir.excluded, r.excluded_energy_fraction = ir.excluded_energy_fraction;
+          r.incident = ir.incident, r.reflected = ir.reflected;
+        }
+        report.reflection = std::move(r);
+      } catch (const std::invalid_argument& e) {
+        report.notes.push_back(std::string("reflection not measured: ") + e.what());
+      }
+    }
   }
   std::vector<double> xs, angles;
   for (const auto& gw : report.gauges) xs.push_back(gw.x_m), angles.push_back(gw.front_angle_deg);
@@ -324,6 +441,53 @@ WavesReport waves_command(const WavesRequest& request) {
                         {"wet_fraction", s.samples ? json_number(double(s.wet_samples) / double(s.samples)) : nlohmann::json(nullptr)}});
     }
     j["gauges"] = gauges;
+    if (report.reflection) {
+      const ReflectionReport& r = *report.reflection;
+      nlohmann::json ex = nlohmann::json::array();
+      for (const auto& e : r.excluded_Hz) ex.push_back({e[0], e[1]});
+      j["reflection"] = {{"method", r.method},
+                         {"gauges", r.gauges},
+                         {"x_m", r.x_m},
+                         {"selection", "gauges on the flat bed at the paddle's level, 2 d or more from the paddle, up to the slope's toe"},
+                         {"x_toe_m", r.x_toe_m},
+                         {"depth_m", r.depth_m},
+                         {"t_start_s", r.t_start_s},
+                         {"quantity", r.irregular ? "Hm0 = 4 sqrt(m0) over the valid band" : "H at 1/T"},
+                         {"H_incident_m", json_number(r.H_incident_m)},
+                         {"H_reflected_m", json_number(r.H_reflected_m)},
+                         {"Kr", json_number(r.Kr)}};
+      if (r.irregular) {
+        j["reflection"]["band_Hz"] = {r.f_lo_Hz, r.f_hi_Hz};
+        j["reflection"]["excluded_Hz"] = ex;
+        j["reflection"]["excluded_rule"] = "conditioning D = 1 - |sum e^{2ikx}|^2/P^2 below sin^2(0.1 pi) (Goda & Suzuki's 0.05 < dx/L < 0.45)";
+        j["reflection"]["excluded_energy_fraction"] = r.excluded_energy_fraction;
+      } else {
+        j["reflection"]["conditioning"] = r.conditioning;
+      }
+    } else {
+      j["reflection"] = nullptr;
+    }
+    if (irregular) {
+      const sph::JonswapSea& sea = c.wavemaker.sea;
+      nlohmann::json per = nlohmann::json::array();
+      for (std::size_t i = 0; i < report.irregular.size(); ++i) {
+        const GaugeIrregular& gi = report.irregular[i];
+        per.push_back({{"gauge", report.gauges[i].gauge}, {"x_m", report.gauges[i].x_m}, {"Hm0_m", json_number(gi.Hm0_m)},
+                       {"Tp_s", json_number(gi.Tp_s)}, {"Tm01_s", json_number(gi.Tm01_s)}, {"Tm02_s", json_number(gi.Tm02_s)},
+                       {"H13_m", json_number(gi.H13_m)}, {"Hm0_linear_m", json_number(gi.Hm0_linear_m)}, {"Tp_linear_s", json_number(gi.Tp_linear_s)},
+                       {"segments", gi.spectrum.segments}, {"df_Hz", gi.spectrum.df}});
+      }
+      j["irregular"] = {{"spectrum", "jonswap"},
+                        {"target", {{"Hm0_m", sea.hm0}, {"Tp_s", sea.tp}, {"gamma", sea.gamma}, {"normalisation", "DNV-RP-C205, scaled to Hm0 on the band"}}},
+                        {"band_Hz", {f_lo, f_hi}},
+                        {"method", "Welch (Hann, 16 Tp segments at most half the record, half overlap) of eta resampled at the gauge interval; "
+                                   "Hm0 = 4 sqrt(m0), Tm01 = m0/m1, Tm02 = sqrt(m0/m2) over the band; Tp from the 3-bin smoothed peak; "
+                                   "H13 the mean of the highest third of the zero up-crossing waves; *_linear: the same analysis of the linear "
+                                   "sea sum a cos(w t - k x + phi) at the gauge (flat bed only), the generated sea over the same window"},
+                        {"gauges", per}};
+    } else {
+      j["irregular"] = nullptr;
+    }
     if (report.breaking) {
       const GaugeWaves& b = report.gauges[*report.breaking];
       j["breaking"] = {{"criterion", kCriterion},
@@ -383,6 +547,89 @@ WavesReport waves_command(const WavesRequest& request) {
     }
     viz::write_atomically(out / "waves.json", j.dump(2) + "\n");
     report.files.push_back(out / "waves.json");
+  }
+
+  // a sea's statistics and spectra
+  if (irregular) {
+    const sph::JonswapComponents jc = sph::jonswap_components(c.wavemaker.sea);
+    {
+      std::ostringstream s;
+      s << "gauge,x_m,d_m,Hm0_m,Tp_s,Tm01_s,Tm02_s,H13_m,Hm0_linear_m,Tp_linear_s\n";
+      for (std::size_t i = 0; i < report.gauges.size(); ++i) {
+        const GaugeIrregular& gi = report.irregular[i];
+        s << report.gauges[i].gauge << ',' << csv_number(report.gauges[i].x_m) << ',' << csv_number(report.gauges[i].d_m);
+        for (double v : {gi.Hm0_m, gi.Tp_s, gi.Tm01_s, gi.Tm02_s, gi.H13_m, gi.Hm0_linear_m, gi.Tp_linear_s}) s << ',' << csv_number(v);
+        s << '\n';
+      }
+      viz::write_atomically(out / "irregular.csv", s.str());
+      report.files.push_back(out / "irregular.csv");
+    }
+    // on the first gauge's bins (every gauge has the same record length but for its start)
+    std::optional<std::size_t> ref;
+    for (std::size_t i = 0; i < report.irregular.size(); ++i)
+      if (!report.irregular[i].spectrum.f.empty() && (!ref || report.irregular[i].spectrum.f.size() > report.irregular[*ref].spectrum.f.size())) ref = i;
+    std::optional<std::size_t> shown;  // the most offshore G gauge (else the most offshore gauge)
+    for (std::size_t i = 0; i < report.gauges.size() && !shown; ++i)
+      if (report.gauges[i].gauge.rfind("G", 0) == 0 && !report.irregular[i].spectrum.f.empty()) shown = i;
+    if (!shown && ref) shown = ref;
+    if (shown) {
+      const analysis::Spectrum& base = report.irregular[*shown].spectrum;
+      const auto at = [](const analysis::Spectrum& sp, double f) {  // linear interpolation on sp's bins
+        if (sp.f.empty() || f > sp.f.back()) return nan;
+        const double m = f / sp.df;
+        const std::size_t i = std::size_t(m);
+        if (i + 1 >= sp.f.size()) return sp.psd.back();
+        return sp.psd[i] + (m - double(i)) * (sp.psd[i + 1] - sp.psd[i]);
+      };
+      std::ostringstream s;
+      s << "f_Hz,target_m2_per_Hz";
+      for (const auto& gw : report.gauges) s << ',' << gw.gauge;
+      if (report.reflection) s << ",incident,reflected";
+      s << '\n';
+      for (std::size_t m = 0; m < base.f.size(); ++m) {
+        const double f = base.f[m];
+        s << csv_number(f) << ',' << csv_number(target_density(c.wavemaker, jc.density_scale(), f));
+        for (const auto& gi : report.irregular) s << ',' << csv_number(at(gi.spectrum, f));
+        if (report.reflection) s << ',' << csv_number(at(report.reflection->incident, f)) << ',' << csv_number(at(report.reflection->reflected, f));
+        s << '\n';
+      }
+      viz::write_atomically(out / "spectra.csv", s.str());
+      report.files.push_back(out / "spectra.csv");
+      if (viz::has_display()) {
+        viz::PlotSpec spec;
+        const GaugeIrregular& gi = report.irregular[*shown];
+        char title[320];
+        std::snprintf(title, sizeof title, "%s: spectrum at %s (Hm0 = %.4f m, Tp = %.3f s) against the generated JONSWAP (Hm0 = %.3f m, Tp = %.3f s)",
+                      c.name.c_str(), report.gauges[*shown].gauge.c_str(), gi.Hm0_m, gi.Tp_s, c.wavemaker.sea.hm0, c.wavemaker.sea.tp);
+        spec.title = title;
+        spec.x_label = "f (Hz)";
+        spec.y_label = "S (m^2/Hz)";
+        const double f_show = std::min(base.f.back(), 2 * f_hi);
+        viz::Curve tgt;
+        tgt.label = "target: the generated sea (JONSWAP, gamma = " + csv_number(c.wavemaker.sea.gamma) + ", on the band)";
+        tgt.rgb = {0, 0, 0};
+        tgt.dashed = true;
+        for (double f = 0.0; f <= f_show; f += f_show / 800) tgt.x.push_back(f), tgt.y.push_back(target_density(c.wavemaker, jc.density_scale(), f));
+        spec.curves.push_back(std::move(tgt));
+        const auto add = [&](const std::string& label, const analysis::Spectrum& sp, std::size_t colour) {
+          viz::Curve cv;
+          cv.label = label;
+          cv.rgb = viz::palette(colour);
+          for (std::size_t m = 0; m < sp.f.size() && sp.f[m] <= f_show; ++m) cv.x.push_back(sp.f[m]), cv.y.push_back(sp.psd[m]);
+          spec.curves.push_back(std::move(cv));
+        };
+        add(report.gauges[*shown].gauge + " (x = " + csv_number(report.gauges[*shown].x_m) + " m), Welch", gi.spectrum, 0);
+        if (report.reflection) {
+          const ReflectionReport& r = *report.reflection;
+          std::string names;
+          for (const auto& n : r.gauges) names += (names.empty() ? "" : ",") + n;
+          add("incident (" + r.method + ", " + names + ")", r.incident, 1);
+          add("reflected", r.reflected, 2);
+        }
+        viz::plot_xy(out / "spectra.png", spec);
+        report.files.push_back(out / "spectra.png");
+      }
+    }
   }
 
   // waves.png
@@ -464,7 +711,7 @@ WavesReport waves_command(const WavesRequest& request) {
   // the summary table
   {
     std::ostringstream s;
-    char line[256];
+    char line[1024];
     std::snprintf(line, sizeof line, "%s: T = %.4g s (%s), statistics from t = %.4g s (%.3g periods of warm-up) plus each gauge's travel time, in whole periods\n", c.name.c_str(),
                   period, period_source.c_str(), t_start, request.warmup_periods);
     s << line;
@@ -479,6 +726,49 @@ WavesReport waves_command(const WavesRequest& request) {
       s << line;
     }
     if (!report.breaking) s << "no gauge has a median front angle above 60 deg (no breaking onset)\n";
+    if (irregular) {
+      const sph::JonswapSea& sea = c.wavemaker.sea;
+      std::snprintf(line, sizeof line, "JONSWAP sea, target Hm0 = %.4g m, Tp = %.4g s, gamma = %.3g; spectra over %.4g-%.4g Hz (Welch, df = %.3g Hz)\n",
+                    sea.hm0, sea.tp, sea.gamma, f_lo, f_hi, report.irregular.empty() ? nan : report.irregular.front().spectrum.df);
+      s << line;
+      std::snprintf(line, sizeof line, "%-8s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n", "gauge", "x_m", "Hm0_m", "Hm0/tgt", "Tp_s", "Tp/tgt", "Tm01_s",
+                    "H1/3_m", "Hm0/lin", "Tp/lin");
+      s << line;
+      for (std::size_t i = 0; i < report.gauges.size(); ++i) {
+        const GaugeIrregular& gi = report.irregular[i];
+        std::snprintf(line, sizeof line, "%-8s %8.4f %8.4f %8.3f %8.3f %8.3f %8.3f %8.4f %8.3f %8.3f\n", report.gauges[i].gauge.c_str(),
+                      report.gauges[i].x_m, gi.Hm0_m, gi.Hm0_m / sea.hm0, gi.Tp_s, gi.Tp_s / sea.tp, gi.Tm01_s, gi.H13_m, gi.Hm0_m / gi.Hm0_linear_m,
+                      gi.Tp_s / gi.Tp_linear_s);
+        s << line;
+      }
+      s << "  (tgt: the target sea; lin: the linear sea at the gauge over the same window, flat bed only)\n";
+    }
+    if (report.reflection) {
+      const ReflectionReport& r = *report.reflection;
+      std::string names;
+      for (std::size_t i = 0; i < r.gauges.size(); ++i) names += (i ? ", " : "") + r.gauges[i] + " (" + csv_number(r.x_m[i]) + ")";
+      std::snprintf(line, sizeof line, "reflection (%s) from %s on the flat bed (toe at x = %.4g m), t >= %.4g s:\n", r.method.c_str(),
+                    names.c_str(), r.x_toe_m, r.t_start_s);
+      s << line;
+      if (r.irregular) {
+        std::snprintf(line, sizeof line, "  Hm0,i = %.4f m, Hm0,r = %.4f m, Kr = %.3f over %.4g-%.4g Hz\n", r.H_incident_m, r.H_reflected_m, r.Kr,
+                      r.f_lo_Hz, r.f_hi_Hz);
+        s << line;
+        if (r.excluded_Hz.empty()) {
+          s << "  no frequency of the band excluded (the gauges' spacing is not singular there)\n";
+        } else {
+          std::string ranges;
+          for (const auto& e : r.excluded_Hz) ranges += (ranges.empty() ? "" : ", ") + csv_number(e[0]) + "-" + csv_number(e[1]);
+          std::snprintf(line, sizeof line, "  excluded where the spacing is singular (D < sin^2 0.1 pi): %s Hz, %.1f %% of the gauges' energy in the band\n",
+                        ranges.c_str(), 100 * r.excluded_energy_fraction);
+          s << line;
+        }
+      } else {
+        std::snprintf(line, sizeof line, "  H_i = %.4f m, H_r = %.4f m, Kr = %.3f at 1/T (conditioning D = %.2f)\n", r.H_incident_m, r.H_reflected_m,
+                      r.Kr, r.conditioning);
+        s << line;
+      }
+    }
     if (report.plunge) {
       const PlungeReport& p = *report.plunge;
       std::snprintf(line, sizeof line, "plunge (breaking.csv): %zu overturning waves from t = %.4g s%s\n", p.episodes.size(), p.t_start_s,

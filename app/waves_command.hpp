@@ -16,6 +16,23 @@
 // 2005: x_p = 4.95 +- 0.02 m, H_b = 0.169 m, d_b = 0.188 m, H_b/d_b = 0.9) and the errors
 // |x_p - 4.95| and H_b/0.169 - 1.
 //
+// Reflection (analysis/reflection.hpp): from the gauges on the flat bed offshore of the slope's
+// toe (the bed at the paddle's level from x = 0; and at least 2 d from the paddle, past its
+// evanescent modes), all of them, at least two (none reported with fewer): Goda & Suzuki for
+// two, Mansard & Funke for more. The window starts when the wave reflected at the shoreline
+// has come back past them: the warm-up plus the linear group-velocity time to the shoreline
+// and back, in whole periods. Regular waves: H_I, H_R, K_r at 1/T. A JONSWAP sea: Hm0,I,
+// Hm0,R and K_r over the case's band [f_min, f_max], without the frequencies where the gauges'
+// spacing is singular (listed).
+//
+// A JONSWAP sea ([wavemaker] spectrum = "jonswap") also gets, per gauge, the Welch spectrum of
+// eta (resampled at the gauge interval, from the gauge's statistics start; Hann segments of
+// 16 Tp, at most half the record, overlapping by half), Hm0 = 4 sqrt(m0), Tp (the peak of the
+// 3-bin smoothed spectrum), T_m01 = m0/m1 and T_m02 over the band, and H_1/3 of the zero
+// up-crossing waves (analysis/irregular.hpp); the target is the generated sea (the JONSWAP
+// density times the components' scale on the band, sph/jonswap_spectrum.hpp), not the
+// paddle's motion.
+//
 // Reads RUN/gauges.h5 and RUN/case.toml (the still-water level, gravity and the wavemaker's
 // period and target height). The primary series is eta = eta_kernel - still-water level; the
 // height of eta_top is reported alongside. Statistics are over t >= warmup_periods x T.
@@ -24,9 +41,13 @@
 //   waves.csv   one row per gauge, sorted by x (columns below);
 //   waves.json  the same per gauge, the period, window, target height, `breaking` and
 //               `plunge` (null without breaking.csv);
+//   irregular.csv, spectra.csv (f, the target, each gauge's spectrum, the incident and
+//               reflected ones) and spectra.png (the most offshore G-gauge's and the incident
+//               spectrum against the target): a JONSWAP sea only;
 //   waves.png   H, set-up, crest and trough envelopes along x with the breaking x dashed,
 //               the measured x_p and the experiment's x_p and H_b (with a plunge), only
 //               where there is a display (otherwise a note in `notes` says how).
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,6 +55,7 @@
 #include <vector>
 
 #include "analysis/overturn.hpp"
+#include "analysis/spectrum.hpp"
 #include "cases/case_config.hpp"
 
 namespace surfsph::app {
@@ -87,12 +109,39 @@ struct PlungeReport {
 // breaking.csv's rows. Throws cases::CaseError naming the file and line for a bad file.
 std::vector<analysis::OverturnSample> read_breaking_csv(const std::filesystem::path& file);
 
+// A JONSWAP sea's statistics at one gauge (analysis/irregular.hpp), in the order of `gauges`.
+struct GaugeIrregular {
+  double Hm0_m = 0, Tp_s = 0, Tm01_s = 0, Tm02_s = 0, H13_m = 0;
+  // the same analysis of the linear sea sum a_i cos(w_i t - k_i x + phi_i) at the gauge over the
+  // same window (NaN off the flat bed): the generated sea's own values for this record
+  double Hm0_linear_m = 0, Tp_linear_s = 0;
+  analysis::Spectrum spectrum;  // of eta from the gauge's statistics start
+};
+
+// Incident and reflected waves at the flat-bed gauges (NaN: not measured).
+struct ReflectionReport {
+  std::vector<std::string> gauges;   // used, by x
+  std::vector<double> x_m;
+  double x_toe_m = 0, depth_m = 0;   // the flat bed's end, its still depth
+  double t_start_s = 0;              // the window
+  std::string method;
+  bool irregular = false;
+  double H_incident_m = 0, H_reflected_m = 0, Kr = 0;  // regular: H; irregular: Hm0 over the valid band
+  double conditioning = 0;                              // regular: D at 1/T
+  double f_lo_Hz = 0, f_hi_Hz = 0;                      // irregular: the band
+  std::vector<std::array<double, 2>> excluded_Hz;       // irregular: left out (singular spacing)
+  double excluded_energy_fraction = 0;
+  analysis::Spectrum incident, reflected;               // irregular
+};
+
 struct WavesReport {
   std::vector<std::filesystem::path> files;  // written: waves.csv, waves.json (and waves.png)
   std::vector<GaugeWaves> gauges;            // sorted by x
   double period_s = 0, t_start_s = 0;
   std::optional<std::size_t> breaking;       // index into gauges
   std::optional<PlungeReport> plunge;        // where the run has breaking.csv
+  std::optional<ReflectionReport> reflection;  // where two or more gauges lie on the flat bed
+  std::vector<GaugeIrregular> irregular;     // a JONSWAP sea: per gauge, as `gauges`
   std::string summary;                       // the per-gauge table, for stdout (files not listed)
   std::vector<std::string> notes;            // for stderr (e.g. the PNG skipped without a display)
 };
@@ -105,6 +154,10 @@ std::pair<double, std::string> wave_period(const cases::CaseConfig& c, std::opti
 // Where a gauge's statistics start: the warm-up plus the travel time to x, rounded up to
 // whole periods (so means and rms cover whole waves).
 double statistics_start(const cases::CaseConfig& c, double period, double warmup_periods, double x);
+
+// Where the flat bed at the paddle's level ends (the slope's toe): the x of the last bed
+// point of the first level stretch from x = 0 (the tank length for a flat bed).
+double flat_bed_end(const cases::Geometry& g);
 
 // Throws cases::CaseError for bad input (RUN without gauges.h5 or case.toml, no period from
 // the case or the request, a bad warm-up); a malformed gauges.h5 throws grid::SeriesFileError.

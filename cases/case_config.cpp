@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <regex>
@@ -230,6 +231,54 @@ std::vector<std::string> field_list(Section& s, const std::string& key, const st
   return v;
 }
 
+// [wavemaker] with spectrum = "jonswap": an irregular sea (sph/jonswap_spectrum.hpp), made
+// to first order (sph/piston_wavemaker.hpp).
+void read_jonswap(Section& s, CaseConfig& c) {
+  WavemakerConfig& w = c.wavemaker;
+  w.spectrum = WaveSpectrum::jonswap;
+  for (const char* key : {"period", "height", "stroke"})
+    if (s.has(key)) s.fail(key, "is a key of regular waves: a JONSWAP sea takes hm0 and tp");
+  if (s.has("second_order"))
+    s.fail("second_order", "Madsen's correction is for regular waves; a JONSWAP sea is made to first order");
+  sph::JonswapSea& sea = w.sea;
+  sea.tp = s.in_range("tp", 0.1, 100.0, std::nullopt);
+  const double d_default = c.still_water_level - c.geometry.bed_z(0.0);
+  if (!(d_default > 0)) s.fail("depth", "the water at the paddle (x = 0) must be above the bed");
+  w.depth = s.positive("depth", d_default);
+  if (w.depth > c.geometry.tank_height) s.fail("depth", "exceeds the tank height " + describe(c.geometry.tank_height) + " m");
+  sea.hm0 = s.positive("hm0");
+  // the highest waves of a sea are about 1.8 Hm0: above Hm0/d = 0.45 they break at the paddle (H/d > 0.8)
+  if (sea.hm0 > 0.45 * w.depth)
+    s.fail("hm0", "Hm0 = " + describe(sea.hm0) + " m: the highest waves (about 1.8 Hm0) would break at the paddle (Hm0/d > 0.45)");
+  sea.gamma = s.in_range("gamma", 1.0, 20.0, 3.3);
+  sea.seed = static_cast<std::uint64_t>(s.integer("seed", 0, std::numeric_limits<long>::max(), 1));
+  sea.components = static_cast<int>(s.integer("components", 1, 10000, 200));
+  sea.f_min_factor = s.in_range("f_min", 0.05, 1.0, 0.5, true);
+  sea.f_max_factor = s.in_range("f_max", 1.0, 10.0, 2.5);
+  if (!(sea.f_max_factor > 1.0)) s.fail("f_max", "must be > 1 (a factor of the peak frequency 1/tp)");
+  if (!(c.solver.g > 0)) s.fail("tp", "a wavemaker needs gravity > 0 (fluid.gravity)");
+  // the transfer function at both ends of the band
+  for (const double f : {sea.f_min_factor / sea.tp, sea.f_max_factor / sea.tp}) {
+    const double m1 = sph::piston_transfer(sph::wavenumber(1.0 / f, w.depth, c.solver.g) * w.depth);
+    if (!(m1 > 0) || !std::isfinite(m1))
+      s.fail("tp", "no finite piston transfer function at f = " + describe(f) + " Hz, d = " + describe(w.depth) + " m");
+  }
+  w.period = sea.tp;
+  w.height = sea.hm0;
+  w.stroke = 0;
+  w.second_order = false;
+  {
+    const double k = sph::wavenumber(sea.tp, w.depth, c.solver.g), L = 2.0 * std::numbers::pi / k;
+    w.ursell = sea.hm0 * L * L / std::pow(w.depth, 3);
+  }
+  w.ramp_periods = s.in_range("ramp_periods", 0.0, 100.0, 2.0);
+  s.finish();
+  // the bound on the excursion (the sum of the strokes' amplitudes)
+  c.geometry.paddle_reach = paddle_motion(w, c.solver.g).max_excursion();
+  if (!(c.geometry.paddle_reach <= 0.5 * c.geometry.tank_length))
+    s.fail("hm0", "the paddle could move " + describe(c.geometry.paddle_reach) + " m (the sum of the components' strokes), more than half the tank length");
+}
+
 // [wavemaker]: a piston paddle as the tank's left wall (sph/piston_wavemaker.hpp).
 void read_wavemaker(Section& top, CaseConfig& c) {
   if (!top.has("wavemaker")) return;
@@ -237,6 +286,9 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   WavemakerConfig& w = c.wavemaker;
   w.enabled = true;
   s.choice("type", {"piston"}, "piston");
+  if (s.choice("spectrum", {"regular", "jonswap"}, "regular") == "jonswap") return read_jonswap(s, c);
+  for (const char* key : {"hm0", "tp", "gamma", "seed", "components", "f_min", "f_max"})
+    if (s.has(key)) s.fail(key, "is a key of an irregular sea: only with spectrum = \"jonswap\"");
   w.period = s.in_range("period", 0.1, 100.0, std::nullopt);
   const double d_default = c.still_water_level - c.geometry.bed_z(0.0);
   if (!(d_default > 0)) s.fail("depth", "the water at the paddle (x = 0) must be above the bed");
@@ -275,7 +327,7 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   w.ramp_periods = s.in_range("ramp_periods", 0.0, 100.0, 2.0);
   if (w.stroke > 0.5 * c.geometry.tank_length) s.fail("stroke", "exceeds half the tank length");
   s.finish();
-  c.geometry.paddle_reach = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods).max_excursion();
+  c.geometry.paddle_reach = paddle_motion(w, c.solver.g).max_excursion();
   // Madsen's term grows as 1/sinh^3 kd: forced on for long waves it moves the paddle metres
   if (!(c.geometry.paddle_reach <= 0.5 * c.geometry.tank_length))
     s.fail("second_order", "the paddle would move " + describe(c.geometry.paddle_reach) + " m, more than half the tank length (Ursell number " +
@@ -855,6 +907,11 @@ CaseConfig load_case(const std::filesystem::path& file, const std::vector<std::s
   }
   top.finish();
   return c;
+}
+
+sph::PistonMotion paddle_motion(const WavemakerConfig& w, double g) {
+  if (w.spectrum == WaveSpectrum::jonswap) return sph::PistonMotion::make_jonswap(w.sea, w.depth, g, w.ramp_periods);
+  return sph::PistonMotion::make(w.period, w.height, w.depth, g, w.second_order, w.ramp_periods);
 }
 
 }  // namespace surfsph::cases

@@ -14,6 +14,7 @@
 #include "coupling/coupler.hpp"
 #include "coupling/pressure_probes.hpp"
 #include "sph/config.hpp"
+#include "sph/piston_wavemaker.hpp"
 
 namespace surfsph::cases {
 
@@ -43,18 +44,27 @@ struct OutputConfig {
   double diagnostics_interval = 0;  // energies, speeds, bed pressure to diagnostics.csv (0: output_interval)
 };
 
-// A piston wavemaker: the tank's left wall moves as X(t) (sph/piston_wavemaker.hpp). The
-// case gives the height or the stroke; the other is derived from the transfer function.
+// A piston wavemaker: the tank's left wall moves as X(t) (sph/piston_wavemaker.hpp). Regular
+// waves: the case gives the height or the stroke; the other is derived from the transfer
+// function. A JONSWAP sea (sph/jonswap_spectrum.hpp): hm0, tp, gamma and the components;
+// period and height are then resolved to tp and hm0, so that whatever counts in periods
+// (the ramp, warm-ups, the turbulence period) counts in peak periods.
+enum class WaveSpectrum { regular, jonswap };
 struct WavemakerConfig {
   bool enabled = false;
-  double period = 0;        // T, s
-  double height = 0;        // target H, m (resolved)
-  double stroke = 0;        // first-order stroke S (peak to peak), m (resolved)
+  WaveSpectrum spectrum = WaveSpectrum::regular;
+  double period = 0;        // T, s (jonswap: tp)
+  double height = 0;        // target H, m (resolved; jonswap: hm0)
+  double stroke = 0;        // first-order stroke S (peak to peak), m (resolved; jonswap: 0)
   double depth = 0;         // still-water depth at the paddle, m
-  bool second_order = false; // Madsen (1971) correction against the free second harmonic (resolved from "auto")
-  double ursell = 0;         // H L^2 / d^3 at the paddle
+  bool second_order = false; // Madsen (1971) correction against the free second harmonic (resolved from "auto"; jonswap: false)
+  double ursell = 0;         // H L^2 / d^3 at the paddle (jonswap: Hm0 Lp^2 / d^3)
   double ramp_periods = 2;  // smooth start over this many periods
+  sph::JonswapSea sea;      // with spectrum = jonswap
 };
+
+// The paddle's motion for the case's wavemaker: PistonMotion::make or make_jonswap.
+sph::PistonMotion paddle_motion(const WavemakerConfig& w, double g);
 
 // [checkpoint]: when a run saves its whole state (checkpoint.h5 in the run folder) so that
 // `surfsph run CASE --restart RUN` continues it exactly. A checkpoint is also written when

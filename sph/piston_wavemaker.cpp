@@ -31,28 +31,73 @@ double madsen_second_order_amplitude(double height, double k, double depth) {
 PistonMotion PistonMotion::make(double period, double height, double depth, double g, bool second_order, double ramp_periods) {
   const double k = wavenumber(period, depth, g);
   PistonMotion m;
-  m.omega = 2.0 * std::numbers::pi / period;
-  m.a1 = 0.5 * height / piston_transfer(k * depth);
-  m.a2 = second_order ? madsen_second_order_amplitude(height, k, depth) : 0.0;
+  const double omega = 2.0 * std::numbers::pi / period;
+  m.components = {{0.5 * height / piston_transfer(k * depth), omega, 0.0},
+                  {second_order ? madsen_second_order_amplitude(height, k, depth) : 0.0, 2 * omega, 0.0}};
   m.t_ramp = ramp_periods * period;
+  m.harmonics = true;
   return m;
 }
 
-double PistonMotion::position(double t) const {
-  if (t <= 0) return 0.0;
+PistonMotion PistonMotion::make_jonswap(const JonswapSea& sea, double depth, double g, double ramp_periods) {
+  PistonMotion m;
+  for (const WaveComponent& c : jonswap_components(sea).components) {
+    const double kd = wavenumber(1.0 / c.f, depth, g) * depth;
+    m.components.push_back({c.amplitude / piston_transfer(kd), 2.0 * std::numbers::pi * c.f, c.phase});
+  }
+  m.t_ramp = ramp_periods * sea.tp;
+  return m;
+}
+
+namespace {
+
+// Regular waves keep the functions of the two-harmonic paddle they replaced, word for word
+// (the compiler contracts the same operations alike): regular runs stay bit-identical.
+double harmonic_position(double a1, double a2, double omega, double t_ramp, double t) {
   const double x = a1 * std::sin(omega * t) + a2 * std::sin(2 * omega * t);
   if (t >= t_ramp) return x;
   return 0.5 * (1.0 - std::cos(std::numbers::pi * t / t_ramp)) * x;
 }
 
-double PistonMotion::velocity(double t) const {
-  if (t <= 0) return 0.0;
+double harmonic_velocity(double a1, double a2, double omega, double t_ramp, double t) {
   const double x = a1 * std::sin(omega * t) + a2 * std::sin(2 * omega * t);
   const double v = a1 * omega * std::cos(omega * t) + 2 * a2 * omega * std::cos(2 * omega * t);
   if (t >= t_ramp) return v;
   const double r = 0.5 * (1.0 - std::cos(std::numbers::pi * t / t_ramp));
   const double dr = 0.5 * std::numbers::pi / t_ramp * std::sin(std::numbers::pi * t / t_ramp);
   return r * v + dr * x;
+}
+
+}  // namespace
+
+double PistonMotion::position(double t) const {
+  if (t <= 0) return 0.0;
+  if (harmonics) return harmonic_position(components[0].amplitude, components[1].amplitude, components[0].omega, t_ramp, t);
+  double x = 0.0;
+  for (const PistonComponent& c : components) x += c.amplitude * std::sin(c.omega * t + c.phase);
+  if (t >= t_ramp) return x;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / t_ramp)) * x;
+}
+
+double PistonMotion::velocity(double t) const {
+  if (t <= 0) return 0.0;
+  if (harmonics) return harmonic_velocity(components[0].amplitude, components[1].amplitude, components[0].omega, t_ramp, t);
+  double x = 0.0, v = 0.0;
+  for (const PistonComponent& c : components) {
+    const double arg = c.omega * t + c.phase;
+    x += c.amplitude * std::sin(arg);
+    v += c.amplitude * c.omega * std::cos(arg);
+  }
+  if (t >= t_ramp) return v;
+  const double r = 0.5 * (1.0 - std::cos(std::numbers::pi * t / t_ramp));
+  const double dr = 0.5 * std::numbers::pi / t_ramp * std::sin(std::numbers::pi * t / t_ramp);
+  return r * v + dr * x;
+}
+
+double PistonMotion::max_excursion() const {
+  double s = 0.0;
+  for (const PistonComponent& c : components) s += std::abs(c.amplitude);
+  return s;
 }
 
 }  // namespace surfsph::sph

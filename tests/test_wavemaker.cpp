@@ -41,13 +41,13 @@ TEST(Wavemaker, MadsenSecondOrderAndTheRamp) {
   EXPECT_NEAR(sph::madsen_second_order_amplitude(H, k, d), H * H / (32 * d) * (3 * std::cosh(kd) / std::pow(std::sinh(kd), 3) - 2 / m1), 1e-15);
   EXPECT_NEAR(sph::madsen_second_order_amplitude(H, k, d), 0.019758, 1e-6);
   const sph::PistonMotion m = sph::PistonMotion::make(T, H, d, g, true, 2.0);
-  EXPECT_NEAR(m.a1, 0.5 * 0.209028, 1e-6);
+  EXPECT_NEAR(m.components[0].amplitude, 0.5 * 0.209028, 1e-6);
   EXPECT_DOUBLE_EQ(m.position(0.0), 0.0);
   EXPECT_DOUBLE_EQ(m.velocity(0.0), 0.0);
   const double w = 2 * std::numbers::pi / T;
   for (double t : {5.0, 7.3, 11.9}) {  // after the ramp: the full motion
-    EXPECT_NEAR(m.position(t), m.a1 * std::sin(w * t) + m.a2 * std::sin(2 * w * t), 1e-15);
-    EXPECT_NEAR(m.velocity(t), m.a1 * w * std::cos(w * t) + 2 * m.a2 * w * std::cos(2 * w * t), 1e-14);
+    EXPECT_NEAR(m.position(t), m.components[0].amplitude * std::sin(w * t) + m.components[1].amplitude * std::sin(2 * w * t), 1e-15);
+    EXPECT_NEAR(m.velocity(t), m.components[0].amplitude * w * std::cos(w * t) + 2 * m.components[1].amplitude * w * std::cos(2 * w * t), 1e-14);
   }
   // U = dX/dt everywhere, ramp included, and both continuous at the ramp's end
   for (double t = 0.05; t < 8.0; t += 0.137) {
@@ -56,7 +56,7 @@ TEST(Wavemaker, MadsenSecondOrderAndTheRamp) {
   }
   EXPECT_NEAR(m.position(4.84 - 1e-9), m.position(4.84 + 1e-9), 1e-8);
   EXPECT_NEAR(m.max_excursion(), 0.5 * 0.209028 + 0.019758, 1e-5);
-  EXPECT_EQ(sph::PistonMotion::make(T, H, d, g, false, 2.0).a2, 0.0);
+  EXPECT_EQ(sph::PistonMotion::make(T, H, d, g, false, 2.0).components[1].amplitude, 0.0);
 }
 
 namespace {
