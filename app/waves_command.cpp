@@ -289,7 +289,8 @@ WavesReport waves_command(const WavesRequest& request) {
             const double w = 2 * std::numbers::pi * wc.f, k = sph::wavenumber(1 / wc.f, d0, g);
             for (std::size_t j = 0; j < lin.size(); ++j) lin[j] += wc.amplitude * std::cos(w * (t0 + double(j) * dt_gauge) - k * gw.x_m + wc.phase);
           }
-          const analysis::IrregularStats il = analysis::irregular_stats(analysis::welch_psd(lin, 1 / dt_gauge, seg), f_lo, f_hi);
+          gi.linear = analysis::welch_psd(lin, 1 / dt_gauge, seg);
+          const analysis::IrregularStats il = analysis::irregular_stats(gi.linear, f_lo, f_hi);
           gi.Hm0_linear_m = il.Hm0, gi.Tp_linear_s = il.Tp;
         }
       }
@@ -584,12 +585,14 @@ WavesReport waves_command(const WavesRequest& request) {
       std::ostringstream s;
       s << "f_Hz,target_m2_per_Hz";
       for (const auto& gw : report.gauges) s << ',' << gw.gauge;
+      s << ',' << report.gauges[*shown].gauge << "_linear";
       if (report.reflection) s << ",incident,reflected";
       s << '\n';
       for (std::size_t m = 0; m < base.f.size(); ++m) {
         const double f = base.f[m];
         s << csv_number(f) << ',' << csv_number(target_density(c.wavemaker, jc.density_scale(), f));
         for (const auto& gi : report.irregular) s << ',' << csv_number(at(gi.spectrum, f));
+        s << ',' << csv_number(at(report.irregular[*shown].linear, f));
         if (report.reflection) s << ',' << csv_number(at(report.reflection->incident, f)) << ',' << csv_number(at(report.reflection->reflected, f));
         s << '\n';
       }
@@ -599,8 +602,8 @@ WavesReport waves_command(const WavesRequest& request) {
         viz::PlotSpec spec;
         const GaugeIrregular& gi = report.irregular[*shown];
         char title[320];
-        std::snprintf(title, sizeof title, "%s: spectrum at %s (Hm0 = %.4f m, Tp = %.3f s) against the generated JONSWAP (Hm0 = %.3f m, Tp = %.3f s)",
-                      c.name.c_str(), report.gauges[*shown].gauge.c_str(), gi.Hm0_m, gi.Tp_s, c.wavemaker.sea.hm0, c.wavemaker.sea.tp);
+        std::snprintf(title, sizeof title, "%s at %s: Hm0 = %.4f m, Tp = %.3f s (target %.3f m, %.3f s)", c.name.c_str(),
+                      report.gauges[*shown].gauge.c_str(), gi.Hm0_m, gi.Tp_s, c.wavemaker.sea.hm0, c.wavemaker.sea.tp);
         spec.title = title;
         spec.x_label = "f (Hz)";
         spec.y_label = "S (m^2/Hz)";
@@ -619,6 +622,7 @@ WavesReport waves_command(const WavesRequest& request) {
           spec.curves.push_back(std::move(cv));
         };
         add(report.gauges[*shown].gauge + " (x = " + csv_number(report.gauges[*shown].x_m) + " m), Welch", gi.spectrum, 0);
+        if (!gi.linear.f.empty()) add("linear sea at " + report.gauges[*shown].gauge + ", same window and analysis", gi.linear, 4);
         if (report.reflection) {
           const ReflectionReport& r = *report.reflection;
           std::string names;

@@ -41,9 +41,9 @@
 //   waves.csv   one row per gauge, sorted by x (columns below);
 //   waves.json  the same per gauge, the period, window, target height, `breaking` and
 //               `plunge` (null without breaking.csv);
-//   irregular.csv, spectra.csv (f, the target, each gauge's spectrum, the incident and
-//               reflected ones) and spectra.png (the most offshore G-gauge's and the incident
-//               spectrum against the target): a JONSWAP sea only;
+//   irregular.csv, spectra.csv (f, the target, each gauge's spectrum, the shown gauge's linear
+//               sea, the incident and reflected ones) and spectra.png (the most offshore G-gauge's, its linear
+//               sea's, the incident and reflected spectra against the target): a JONSWAP sea only;
 //   waves.png   H, set-up, crest and trough envelopes along x with the breaking x dashed,
 //               the measured x_p and the experiment's x_p and H_b (with a plunge), only
 //               where there is a display (otherwise a note in `notes` says how).
@@ -115,6 +115,7 @@ struct GaugeIrregular {
   // the same analysis of the linear sea sum a_i cos(w_i t - k_i x + phi_i) at the gauge over the
   // same window (NaN off the flat bed): the generated sea's own values for this record
   double Hm0_linear_m = 0, Tp_linear_s = 0;
+  analysis::Spectrum linear;    // its spectrum (empty off the flat bed)
   analysis::Spectrum spectrum;  // of eta from the gauge's statistics start
 };
 

@@ -136,8 +136,9 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
   req.run = out;
   req.warmup_periods = 1;
   const app::WavesReport w = app::waves_command(req);
-  const app::GaugeWaves& g1 = w.gauges.front();
-  ASSERT_EQ(g1.gauge, "G1");
+  const auto it = std::find_if(w.gauges.begin(), w.gauges.end(), [](const app::GaugeWaves& g) { return g.gauge == "G1"; });
+  ASSERT_NE(it, w.gauges.end());
+  const app::GaugeWaves& g1 = *it;
   std::printf("  G1: %zu waves from t = %.2f s, H = %.4f m (target 0.105), a2/a1 = %.3f, set-up %.4f m\n", g1.waves, g1.t_start_s,
               g1.H_m, g1.a2_over_a1, g1.setup_m);
   EXPECT_GE(g1.waves, 2u);

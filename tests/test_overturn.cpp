@@ -331,7 +331,10 @@ TEST(BreakingKeys, DefaultsAndRejections) {
       ++dense;
     }
   EXPECT_EQ(dense, 61);
-  EXPECT_EQ(gauges.size(), 24u + 61u);
+  int reflection = 0;  // R1-R3 on the flat bed (issue 24)
+  for (const auto& g : gauges) reflection += g.name[0] == 'R' && g.x < 1.904;
+  EXPECT_EQ(reflection, 3);
+  EXPECT_EQ(gauges.size(), 24u + 61u + 3u);
 }
 
 // ---- `surfsph waves` with breaking.csv ----
