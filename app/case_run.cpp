@@ -83,6 +83,10 @@ void ensure_writable(const std::filesystem::path& dir) {
     throw OutputFolderError("output folder " + dir.string() + ": only " + std::to_string(space.available >> 10) + " KiB free");
 }
 
+namespace {
+const char* kAbsorptionHeader = "t_s,paddle_x_m,offset_m,u_corr_m_per_s,eta_measured_m,eta_target_m,error_filtered_m,error_mean_m";
+}  // namespace
+
 CaseRun::CaseRun(cases::CaseConfig cfg, RunOptions opt) : cfg_(std::move(cfg)), opt_(std::move(opt)) {
   const std::string& f = opt_.fault;
   if (f.empty()) return;
@@ -109,8 +113,10 @@ void CaseRun::set_up() {
     const cases::TurbulenceConfig& tc = cfg_.turbulence;
     if (tc.grid) phase_.emplace(coupler_->grid_spec().nodes(), tc.bins, tc.period, tc.start);
   }
+  std::vector<double> paddle_state;
   if (opt_.resume) {
     Checkpoint& c = *opt_.resume;
+    paddle_state = std::move(c.paddle_state);
     sim_->restore(std::move(c.particles), c.time, c.steps, c.last_dt);
     progress_ = c.progress;
     ++progress_.segments;
@@ -124,8 +130,45 @@ void CaseRun::set_up() {
   }
   if (cfg_.wavemaker.enabled) {
     const cases::WavemakerConfig& w = cfg_.wavemaker;
-    sim_->set_paddle(sph::PistonMotion::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods));
+    const sph::PistonMotion target = sph::PistonMotion::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods);
+    if (!w.absorption) {
+      sim_->set_paddle(target);
+    } else {
+      const sph::AbsorptionParams a{w.depth, cfg_.solver.g, w.absorption_filter_time, w.absorption_drift_time, w.absorption_max_offset,
+                                    std::max(1, int(std::lround(w.period / w.absorption_interval)))};
+      sph::Paddle paddle(target, a);
+      if (!paddle_state.empty()) paddle.restore(paddle_state);
+      sim_->set_paddle(paddle);
+      absorption_target_ = sph::TargetWave::make(w.period, w.height, w.depth, cfg_.solver.g, w.second_order, w.ramp_periods);
+      absorption_projector_.emplace(cfg_.solver.kernel, cfg_.solver.h, cfg_.coupling.complete_kernel_sum, cfg_.coupling.interior);
+      next_absorption_ = double(paddle.state().updates + 1) * w.absorption_interval;
+      // absorption.csv continues: its calibration row at t = 0 and one row per update
+      if (!paddle_state.empty() && !opt_.out_dir.empty())
+        absorption_log_ = CsvLog::resume(opt_.out_dir / "absorption.csv", kAbsorptionHeader, std::size_t(paddle.state().updates + 1));
+    }
   }
+}
+
+// [wavemaker] absorption: the surface at the gauge in front of the paddle (eta_kernel, as the
+// gauges read it) against the target wave there; at t = 0 it calibrates the gauge's zero.
+void CaseRun::update_absorption(bool calibrate) {
+  const double t0 = now_s();
+  sph::Paddle& p = *sim_->paddle();
+  const cases::WavemakerConfig& w = cfg_.wavemaker;
+  const double t = sim_->time(), x = p.position(t) + w.absorption_gauge;
+  const double level = coupling::surface_level_at(*absorption_projector_, coupling::particle_source(sim_->particles(), sim_->current_cells()),
+                                                  x, cfg_.geometry.bed_z(x), cfg_.still_water_level + w.depth, cfg_.solver.dx);
+  const double target = absorption_target_.eta(w.absorption_gauge, t);
+  if (calibrate) {
+    p.calibrate(std::isfinite(level) ? level : cfg_.still_water_level);
+  } else {
+    if (std::isfinite(level)) p.update(t, level, target);  // a dry column (a blow-up) keeps the last correction
+    next_absorption_ = double(p.state().updates + 1) * w.absorption_interval;
+  }
+  const sph::Paddle::State& st = p.state();
+  absorption_log_.row("%.6f,%.7f,%.7f,%.7f,%.7f,%.7f,%.6e,%.6e", t, p.position(t), p.offset(t), st.u_corr, level - st.reference, target,
+                      st.filtered, st.mean);
+  absorption_wall_ += now_s() - t0;
 }
 
 namespace {
@@ -155,6 +198,7 @@ void CaseRun::set_up_outputs() {
   if (cfg_.output.front_interval > 0) front_log_ = CsvLog(opt_.out_dir / "front.csv", kFrontHeader);
   if (cfg_.breaking.enabled) breaking_log_ = CsvLog(opt_.out_dir / "breaking.csv", kBreakingHeader);
   if (!cfg_.probes.probes.empty()) probe_log_ = CsvLog(opt_.out_dir / "pressure.csv", probe_header(cfg_.probes));
+  if (cfg_.wavemaker.absorption) absorption_log_ = CsvLog(opt_.out_dir / "absorption.csv", kAbsorptionHeader);
   if (coupler_) {
     const coupling::CouplingConfig& cc = cfg_.coupling;
     if (coupler_->has_gauges()) gauge_rec_.emplace(opt_.out_dir / "gauges.h5", *coupler_, cfg_.name);
@@ -524,6 +568,7 @@ void CaseRun::write_checkpoint(double segment_wall_s) {
   c.last_dt = sim_->last_dt();
   c.steps = sim_->steps();
   c.particles = sim_->particles();
+  if (absorption_projector_) c.paddle_state = sim_->paddle()->state_values();
   c.progress = progress_;
   c.progress.wall_s += segment_wall_s;
   c.progress.output_wall_s += output_wall_;
@@ -583,6 +628,7 @@ RunResult CaseRun::run() {
       if (!cfg_.probes.probes.empty()) record_probes();
       record_diagnostics();
       sample_coupling(false);
+      if (absorption_projector_) update_absorption(true);
     }
     while (sim_->time() < cfg_.t_end - 1e-12) {
       if (opt_.stop && *opt_.stop) { r.status = "interrupted"; break; }
@@ -594,6 +640,7 @@ RunResult CaseRun::run() {
         r.status = "failed: " + why;
         break;
       }
+      if (absorption_projector_ && sim_->time() >= next_absorption_ - 1e-12) update_absorption(false);
       if (cfg_.output.front_interval > 0 && sim_->time() >= next_front_) record_front();
       if (cfg_.breaking.enabled && sim_->time() >= next_breaking_) record_breaking();
       if (!cfg_.probes.probes.empty() && sim_->time() >= next_probe_) record_probes();
@@ -675,6 +722,7 @@ RunResult CaseRun::run() {
     breaking_log_.close();
     probe_log_.close();
     lost_log_.close();
+    absorption_log_.close();
     if (gauge_rec_) gauge_rec_->close();
     if (grid_rec_) grid_rec_->close();
     if (!opt_.out_dir.empty()) write_summary(r);
@@ -758,6 +806,12 @@ void CaseRun::write_summary(const RunResult& r) const {
   if (!r.front.t.empty()) j["front_file"] = "front.csv";
   if (cfg_.breaking.enabled) j["breaking_file"] = "breaking.csv";
   if (!cfg_.probes.probes.empty()) j["pressure_file"] = "pressure.csv";
+  if (absorption_projector_) {
+    const sph::Paddle::State& st = sim_->paddle()->state();
+    j["absorption"] = {{"file", "absorption.csv"}, {"updates", st.updates}, {"clamped_updates", st.clamped_updates},
+                       {"max_abs_offset_m", st.max_abs_offset}, {"max_offset_m", cfg_.wavemaker.absorption_max_offset},
+                       {"wall_s_this_segment", absorption_wall_}};
+  }
   if (pvd_) j["particles_pvd"] = "particles.pvd";
   if (coupler_) {
     j["coupling"] = {{"wall_s", r.coupling_wall_s},

@@ -127,6 +127,7 @@ class CaseRun {
   void record_breaking();
   void record_probes();
   void record_diagnostics();
+  void update_absorption(bool calibrate);
   void record_lost(const std::vector<sph::LostParticle>& lost);
   void sample_coupling(bool final);
   void flush_series(bool force);
@@ -167,6 +168,11 @@ class CaseRun {
   std::optional<viz::PvdCollection> grid_pvd_;
   double next_gauge_ = 0, next_grid_ = 0, next_vti_ = 0, last_flush_wall_ = 0, output_wall_ = 0;
   double flush_gap_s_ = 1.0;  // wall time from one series flush to the next: doubles up to 300 s
+  // [wavemaker] absorption: the surface finder of its gauge, the target wave, the log and schedule
+  std::optional<coupling::Projector> absorption_projector_;
+  sph::TargetWave absorption_target_;
+  CsvLog absorption_log_;
+  double next_absorption_ = 0, absorption_wall_ = 0;
   // [turbulence] grid: the online phase statistics and when the next grid sample is due
   std::optional<analysis::PhaseAccumulator> phase_;
   double next_phase_ = 0, accumulate_wall_ = 0;

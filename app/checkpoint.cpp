@@ -100,6 +100,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     std::vector<double> start;
     put(r.start, start);
     f.add_array("run/start", {start.size()}, start, "diagnostics at t = 0");
+    if (!c.paddle_state.empty()) f.add_array("paddle/state", {c.paddle_state.size()}, c.paddle_state, "sph::Paddle::state_values");
     f.add_array("run/phase_sums", {r.phase_sums.size()}, r.phase_sums, "phase bins x nodes x (n, u, w, uu, ww, uw, omega)");
     f.close();
     sync_file(tmp);
@@ -183,6 +184,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     const auto start = f.read("run/start").values;
     if (start.size() != kDiagnosticsColumns) throw CheckpointError(file.string() + ": damaged (run/start)");
     r.start = get_diagnostics(start.data());
+    if (f.has("paddle/state")) c.paddle_state = f.read("paddle/state").values;  // an absorbing paddle's
     return c;
   } catch (const grid::SeriesFileError& e) {
     throw CheckpointError(std::string("cannot read the checkpoint: ") + e.what());

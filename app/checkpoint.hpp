@@ -67,6 +67,7 @@ struct Checkpoint {
   std::int64_t steps = 0;
   sph::Particles particles;
   RunProgress progress;
+  std::vector<double> paddle_state;  // an absorbing paddle's (sph::Paddle::state_values), else empty
 };
 
 // `midway` (if set) runs after the particles are written and before the rest: the tests

@@ -67,6 +67,10 @@ int cmd_check(const std::string& file, const std::vector<std::string>& sets) {
                 w.second_order ? (", Madsen second-order amplitude " + std::to_string(m.a2) + " m").c_str() : " (first order)",
                 w.ramp_periods);
     std::printf("                 Ursell number H L^2/d^3 = %.3g (second-order Stokes theory holds below 26.3)\n", w.ursell);
+    if (w.absorption)
+      std::printf("                 active absorption: gauge %.3g m in front of the paddle, filter %.3g s, drift %.3g s, "
+                  "correction within +-%.3g m, updated every %.3g s\n",
+                  w.absorption_gauge, w.absorption_filter_time, w.absorption_drift_time, w.absorption_max_offset, w.absorption_interval);
   }
   const coupling::CouplingConfig& cc = c.coupling;
   if (cc.grid.enabled) {

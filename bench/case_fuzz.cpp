@@ -149,7 +149,7 @@ const std::array<const char*, 18> kExtraLines{
 
 // Keys of every table ("table.key"), the optional ones too: a mutation adds one to its own
 // table with an odd value, which reaches range checks no shipped case spells out.
-const std::array<const char*, 61> kKnownKeys{
+const std::array<const char*, 67> kKnownKeys{
     "case.name", "geometry.tank_length", "geometry.tank_height", "geometry.bed", "guard.max_lost_fraction", "guard.dt_floor",
     "guard.max_particles", "fluid.rho0", "fluid.nu", "fluid.gamma", "fluid.gravity", "fluid.c0", "fluid.c0_coefficient",
     "fluid.c0_depth", "sph.kernel", "sph.dx", "sph.dx_over_h", "sph.viscosity", "sph.sps_cs", "sph.sps_ci", "sph.alpha",
@@ -157,7 +157,9 @@ const std::array<const char*, 61> kKnownKeys{
     "boundary.repulsive_spacing", "time.t_end", "time.cfl", "time.output_interval", "time.fixed_dt", "time.settle",
     "time.settle_damping_time", "output.particles", "output.fields", "output.front_interval", "output.diagnostics_interval",
     "checkpoint.interval_steps", "checkpoint.interval_minutes", "wavemaker.period", "wavemaker.height", "wavemaker.stroke",
-    "wavemaker.depth", "wavemaker.second_order", "wavemaker.ramp_periods", "coupling.complete_kernel_sum", "coupling.interior",
+    "wavemaker.depth", "wavemaker.second_order", "wavemaker.ramp_periods", "wavemaker.absorption", "wavemaker.absorption_gauge",
+    "wavemaker.absorption_filter_time", "wavemaker.absorption_drift_time", "wavemaker.absorption_max_offset", "wavemaker.absorption_interval",
+    "coupling.complete_kernel_sum", "coupling.interior",
     "grid.x", "grid.z", "grid.spacing", "grid.interval", "grid.vti_interval", "gauges.interval", "gauges.z_top", "gauges.fields",
     "turbulence.grid", "turbulence.period", "turbulence.bins", "turbulence.start", "turbulence.transverse_factor"};
 const std::array<const char*, 12> kKeyValues{"true", "\"repulsive\"", "\"laminar+sps\"", "\"cubic\"", "\"shepard\"", "[0.0, 1e308]",

@@ -54,6 +54,13 @@ struct WavemakerConfig {
   bool second_order = false; // Madsen (1971) correction against the free second harmonic (resolved from "auto")
   double ursell = 0;         // H L^2 / d^3 at the paddle
   double ramp_periods = 2;  // smooth start over this many periods
+  // Active absorption (sph/paddle_absorption_schaffer2000.hpp): off unless asked for.
+  bool absorption = false;
+  double absorption_gauge = 0.1;        // the gauge's distance in front of the paddle's face, m
+  double absorption_filter_time = 0;    // tau_f, s (resolved: absorption_gauge / sqrt(g d))
+  double absorption_drift_time = 0;     // tau_d, s (resolved: 5 periods)
+  double absorption_max_offset = 0;     // D_max, m (resolved: the target motion's largest excursion)
+  double absorption_interval = 0.01;    // s between updates of the correction
 };
 
 // [checkpoint]: when a run saves its whole state (checkpoint.h5 in the run folder) so that

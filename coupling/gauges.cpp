@@ -44,6 +44,13 @@ double depth_averaged(const grid::NodeFields& column, const std::string& field, 
   return integral / (z_top - g.z0);
 }
 
+double surface_level_at(const Projector& projector, const ParticleSource& src, double x, double z_bed, double z_top, double dz) {
+  grid::NodeFields column;
+  column.spec = make_column(GaugeSpec{"", x}, z_bed, z_top, dz).nodes;
+  projector.project(src, {}, {}, column);
+  return kernel_sum_level(column);
+}
+
 namespace {
 
 // Calls f(gauge index, particle index) for every fluid particle within `band` of a gauge's

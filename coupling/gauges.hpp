@@ -52,6 +52,10 @@ struct GaugeSample {
 double kernel_sum_level(const grid::NodeFields& column, double level = 0.5);
 double depth_averaged(const grid::NodeFields& column, const std::string& field, double z_top);
 
+// eta_kernel at any x, the column from z_bed to z_top (spaced dz) projected afresh: a gauge
+// that moves (the absorbing paddle's, sph/paddle_absorption_schaffer2000.hpp). NaN if dry.
+double surface_level_at(const Projector& projector, const ParticleSource& src, double x, double z_bed, double z_top, double dz);
+
 // The top fluid particle's height + dx/2 within |x_p - x| <= dx for every gauge, in one
 // pass over the particles (NaN for a gauge with none).
 std::vector<double> top_particle_levels(const std::vector<GaugeColumn>& gauges, const sph::Particles& P, double dx);

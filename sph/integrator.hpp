@@ -9,7 +9,7 @@
 #include "grid/cell_list.hpp"
 #include "sph/config.hpp"
 #include "sph/particles.hpp"
-#include "sph/piston_wavemaker.hpp"
+#include "sph/paddle_absorption_schaffer2000.hpp"
 #include "sph/scheme.hpp"
 
 namespace surfsph::sph {
@@ -23,7 +23,7 @@ class Integrator {
   // beyond the scheme's support (reach_radius() - support()). Moving boundary particles
   // follow `paddle` (if given) exactly at each stage's time. Returns the step taken.
   virtual double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
-                      const PistonMotion* paddle) = 0;
+                      const Paddle* paddle) = 0;
   // Drops what the integrator carries from step to step in P (after a rollback).
   static void forget_history(Particles& P) { P.carried.clear(); P.carried_dt = 0; }
   // Fluid velocities were scaled by `factor` (settling): the same for velocities it carries.

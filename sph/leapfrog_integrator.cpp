@@ -16,7 +16,7 @@ void LeapfrogIntegrator::carry(Particles& P, double dt) {
 }
 
 double LeapfrogIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t,
-                                const PistonMotion* paddle) {
+                                const Paddle* paddle) {
   if (!carries(P, count) || !(P.carried_dt > 0)) carry(P, evaluate(P, cells, scheme));
   const int n = static_cast<int>(P.size());
   const double dt = P.carried_dt, half = 0.5 * dt;

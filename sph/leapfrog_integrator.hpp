@@ -21,7 +21,7 @@ class LeapfrogIntegrator : public Integrator {
  public:
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
-              const PistonMotion* paddle) override;
+              const Paddle* paddle) override;
 
  private:
   void carry(Particles& P, double dt);

@@ -56,7 +56,11 @@ class Simulation {
   // the next steps are bit-identical to those of the run that wrote it).
   void restore(Particles particles, double time, std::int64_t steps, double last_dt);
   // The paddle's motion: particles with `moving` set follow it from the clock's t = 0.
-  void set_paddle(const PistonMotion& m) { paddle_ = m; }
+  void set_paddle(const PistonMotion& m) { paddle_.emplace(m); }
+  void set_paddle(const Paddle& p) { paddle_ = p; }
+  // The paddle (null without one): an absorbing paddle is updated between steps.
+  const Paddle* paddle() const { return paddle_ ? &*paddle_ : nullptr; }
+  Paddle* paddle() { return paddle_ ? &*paddle_ : nullptr; }
   // Dynamic relaxation: scales every fluid velocity by `factor` (used while a case settles
   // from its lattice start into discrete equilibrium, before its clock starts).
   void damp_velocities(double factor);
@@ -92,7 +96,7 @@ class Simulation {
   std::unique_ptr<Scheme> scheme_;
   grid::CellList cells_;
   std::unique_ptr<Integrator> integrator_;
-  std::optional<PistonMotion> paddle_;
+  std::optional<Paddle> paddle_;
   TaitEos eos_;
   double time_ = 0, last_dt_ = 0;
   std::int64_t steps_ = 0;

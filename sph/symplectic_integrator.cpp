@@ -6,7 +6,7 @@
 namespace surfsph::sph {
 
 double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t,
-                                  const PistonMotion* paddle) {
+                                  const Paddle* paddle) {
   const int n = static_cast<int>(P.size());
   const bool walls_evolve = scheme.wall_density_evolves();
   const double dt = evaluate(P, cells, scheme);

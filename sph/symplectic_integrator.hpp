@@ -14,7 +14,7 @@ class SymplecticIntegrator : public Integrator {
  public:
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
-              const PistonMotion* paddle) override;
+              const Paddle* paddle) override;
 };
 
 }  // namespace surfsph::sph

@@ -3,7 +3,7 @@
 namespace surfsph::sph {
 
 double VerletIntegrator::step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
-                              const PistonMotion* paddle) {
+                              const Paddle* paddle) {
   const int n = static_cast<int>(P.size());
   const double dt = evaluate(P, cells, scheme);  // sorts P, and the state n-1 with it
   const bool euler = !carries(P, 3) || (cfg_.verlet_euler_steps > 0 && step_index % cfg_.verlet_euler_steps == 0);

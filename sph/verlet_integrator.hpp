@@ -16,7 +16,7 @@ class VerletIntegrator : public Integrator {
  public:
   using Integrator::Integrator;
   double step(Particles& P, grid::CellList& cells, Scheme& scheme, double t, std::int64_t step_index,
-              const PistonMotion* paddle) override;
+              const Paddle* paddle) override;
   void scale_carried_velocities(Particles& P, double factor) const override;
 };
 

@@ -9,7 +9,7 @@ target_compile_definitions(surfsph_testing PUBLIC
   SURFSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SURFSPH_BINARY="$<TARGET_FILE:surfsph>")
 
-foreach(t kernels cell_list eos conservation boundary cases cli series_file grid projector coupling waves overturn wavemaker restart fuzz turbulence dissipation threads)
+foreach(t kernels cell_list eos conservation boundary cases cli series_file grid projector coupling waves overturn wavemaker absorption restart fuzz turbulence dissipation threads)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE surfsph_testing GTest::gtest_main)
   gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

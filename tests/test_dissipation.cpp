@@ -168,7 +168,7 @@ TEST(Shifting, RegularisesADisorderedLatticeAndKeepsTheSurface) {
 TEST(Wavemaker, RepulsivePaddleMovesAndPushesTheWater) {
   cases::CaseConfig c = surfsph::testing::load_project_case(
       "sf05.toml", {"sph.dx=0.02", "boundary.type=\"repulsive\"", "time.settle=0.2", "time.t_end=3.0",
-                    "wavemaker.ramp_periods=0.5"});
+                    "wavemaker.ramp_periods=0.5", "wavemaker.absorption=false"});  // the paddle on its target motion m
   c.output.particles = false;
   c.coupling.grid.enabled = false;
   c.coupling.gauges.gauges.clear();

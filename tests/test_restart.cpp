@@ -255,6 +255,51 @@ TEST_P(RestartIntegrator, RunsContinueExactly) {
 
 INSTANTIATE_TEST_SUITE_P(OneEvaluation, RestartIntegrator, ::testing::Values("leapfrog", "verlet"));
 
+// An absorbing paddle (sph/paddle_absorption_schaffer2000.hpp) carries state from update to
+// update (the correction offset, its velocity, the filtered error, the gauge's zero): it travels
+// in the checkpoint, and a flume run stopped at 0.5 s and continued to 0.9 s is bit-identical
+// to one run straight through, paddle, particles, gauges and absorption.csv alike. The flat
+// flume at 20 mm with its ramp cut to a fifth of a period, so that the correction has work.
+TEST(Restart, AbsorbingPaddleContinuesExactly) {
+  const std::string flume = surfsph::testing::source_path("cases/flat_flume_wall.toml").string();
+  const std::string sets = " --set time.settle=0.2 --set wavemaker.ramp_periods=0.2 --set time.t_end=0.9 --set gauges.interval=0.02 --set time.output_interval=0.1";
+  const fs::path ref = surfsph::testing::scratch_dir("restart_absorption_reference") / "run";
+  const Result a = run_surfsph("run " + flume + sets + " --out " + ref.string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const fs::path part = surfsph::testing::scratch_dir("restart_absorption") / "run";
+  ASSERT_EQ(run_surfsph("run " + flume + sets + " --set time.t_end=0.5 --out " + part.string()).code, 0);
+  const app::Checkpoint mid = app::read_checkpoint(part / "checkpoint.h5");
+  ASSERT_EQ(mid.paddle_state.size(), 11u + 242u);  // and the last period's errors, one per 0.01 s
+  EXPECT_GE(mid.paddle_state[4], 49.0);  // updates, every 0.01 s
+  const Result b = run_surfsph("run " + flume + sets + " --restart " + part.string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  const app::Checkpoint ca = app::read_checkpoint(ref / "checkpoint.h5"), cb = app::read_checkpoint(part / "checkpoint.h5");
+  EXPECT_EQ(ca.steps, cb.steps);
+  EXPECT_EQ(ca.paddle_state, cb.paddle_state);
+  EXPECT_NE(ca.paddle_state[1], 0.0) << "the correction moved the paddle";
+  EXPECT_GE(ca.paddle_state[4], 89.0);
+  EXPECT_EQ(ca.particles.x, cb.particles.x);
+  EXPECT_EQ(ca.particles.z, cb.particles.z);
+  EXPECT_EQ(ca.particles.u, cb.particles.u);
+  EXPECT_EQ(ca.particles.rho, cb.particles.rho);
+  for (const char* f : {"diagnostics.csv", "absorption.csv", "lost.csv"}) EXPECT_EQ(read_text(ref / f), read_text(part / f)) << f;
+  const std::string log = read_text(ref / "absorption.csv");
+  EXPECT_GE(std::count(log.begin(), log.end(), '\n'), 91) << "the header, the calibration at t = 0 and a row every 0.01 s";
+  std::map<std::string, grid::SeriesData> ga, gb;
+  collect(grid::SeriesReader(ref / "gauges.h5"), "/", ga);
+  collect(grid::SeriesReader(part / "gauges.h5"), "/", gb);
+  ASSERT_EQ(ga.size(), gb.size());
+  for (const auto& [path, d] : ga) {
+    ASSERT_TRUE(gb.count(path)) << path;
+    const auto &va = d.values, &vb = gb[path].values;
+    ASSERT_EQ(va.size(), vb.size()) << path;
+    for (std::size_t i = 0; i < va.size(); ++i) ASSERT_TRUE(va[i] == vb[i] || (std::isnan(va[i]) && std::isnan(vb[i]))) << path << " " << i;
+  }
+  nlohmann::json j;
+  std::ifstream(ref / "summary.json") >> j;
+  EXPECT_EQ(j["absorption"]["updates"].get<long>(), long(ca.paddle_state[4]));
+}
+
 // A restart that would not continue the same run is bad input, and changes nothing.
 TEST(Restart, RefusesAnotherCaseOrAFolderWithoutCheckpoint) {
   const fs::path& ref = reference_run();
