@@ -14,7 +14,9 @@
 # Window 1 ends before the wall's reflection reaches the trio: a_I there is what the paddle
 # makes (a_T). Later, a_I = a_T + K_p a_R, the paddle re-reflecting what comes back to it:
 #   K_p = |a_I - a_T| / |a_R|
-# (1 for a paddle that is a wall to returning waves, 0 for a perfect absorber).
+# (1 for a paddle that is a wall to returning waves, 0 for a perfect absorber), summarised over
+# the windows that start once the paddle's answer to the wall's wave is through the gauges,
+# t >= ramp + (2 L_tank + x_farthest) / c_g.
 # Linear theory: front speed c_g; the separation is ill-posed where k dx_ij is near a
 # multiple of pi (the case's spacings L/10, L/4 keep clear of it).
 # Prints JSON: the windows, a_I, a_R, K_p, and the wave energy per period from diagnostics.csv.
@@ -43,7 +45,7 @@ for _ in range(100):
     k -= (g * k * th - w * w) / (g * th + g * k * d * (1 - th * th))
 cg = 0.5 * w / k * (1 + 2 * k * d / math.sinh(2 * k * d))
 
-with h5py.File(run + "/gauges.h5", "r") as f:
+with h5py.File(run + "/gauges.h5", "r", libver="latest", swmr=True) as f:  # a run still writing it too
     t = f["t"][:]
     xs = np.array([f["gauges/" + n].attrs["x_m"] for n in names], dtype=float).ravel()
     eta = np.array([f["gauges/" + n + "/eta_kernel"][:] for n in names])
@@ -81,8 +83,8 @@ while t0 + 2 * T <= t_last + 1e-9:
     out["windows"].append({"t0_s": round(t0, 4), "H_I_m": 2 * abs(aI), "H_R_m": 2 * abs(aR), "Kr_I_over_R": abs(aR) / abs(aI),
                            "K_paddle": abs(aI - aT) / abs(aR)})
     t0 += T
-# steady state: the windows once a wave has made the round trip paddle - wall - paddle - trio twice
-t_steady = ramp + (4 * L_tank) / cg
+# the windows that start once the paddle's re-reflection of the wall's wave is through the trio
+t_steady = ramp + (2 * L_tank + x_far) / cg
 steady = [x["K_paddle"] for x in out["windows"] if x["t0_s"] >= t_steady]
 out["K_paddle_steady"] = {"from_t_s": t_steady, "mean": float(np.mean(steady)) if steady else None,
                           "min": float(np.min(steady)) if steady else None, "max": float(np.max(steady)) if steady else None}
