@@ -275,6 +275,10 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   w.ramp_periods = s.in_range("ramp_periods", 0.0, 100.0, 2.0);
   if (w.stroke > 0.5 * c.geometry.tank_length) s.fail("stroke", "exceeds half the tank length");
   const double target_reach = sph::PistonMotion::make(w.period, w.height, w.depth, c.solver.g, w.second_order, w.ramp_periods).max_excursion();
+  // Madsen's term grows as 1/sinh^3 kd: forced on for long waves it moves the paddle metres
+  if (!(target_reach <= 0.5 * c.geometry.tank_length))
+    s.fail("second_order", "the paddle would move " + describe(target_reach) + " m, more than half the tank length (Ursell number " +
+                               describe(w.ursell) + ": use \"auto\")");
   w.absorption = s.boolean("absorption", false);
   if (w.absorption) {
     // the gauge's column must hold fluid beyond the paddle's own particles (one dx behind the face)
@@ -282,7 +286,9 @@ void read_wavemaker(Section& top, CaseConfig& c) {
     w.absorption_filter_time = s.in_range("absorption_filter_time", 0.0, w.period, w.absorption_gauge / std::sqrt(c.solver.g * w.depth));
     // a drift time below the period would pull against the absorption at the wave's own frequency
     w.absorption_drift_time = s.in_range("absorption_drift_time", w.period, 1e6, 5.0 * w.period);
-    w.absorption_max_offset = s.in_range("absorption_max_offset", 1e-6, 0.25 * c.geometry.tank_length, std::max(target_reach, 1e-6));
+    // by default as far again as the target goes, within what the tank leaves
+    const double room = std::min(0.25 * c.geometry.tank_length, 0.5 * c.geometry.tank_length - target_reach);
+    w.absorption_max_offset = s.in_range("absorption_max_offset", 1e-6, 0.25 * c.geometry.tank_length, std::max(std::min(target_reach, room), 1e-6));
     w.absorption_interval = s.in_range("absorption_interval", 1e-6, 0.05 * w.period, std::min(0.01, 0.05 * w.period));
   } else {
     for (const char* k : {"absorption_gauge", "absorption_filter_time", "absorption_drift_time", "absorption_max_offset", "absorption_interval"})
@@ -291,10 +297,6 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   s.finish();
   // the bed behind the paddle reaches as far as the target motion plus the clamped correction
   c.geometry.paddle_reach = target_reach + (w.absorption ? w.absorption_max_offset : 0.0);
-  // Madsen's term grows as 1/sinh^3 kd: forced on for long waves it moves the paddle metres
-  if (!(target_reach <= 0.5 * c.geometry.tank_length))
-    s.fail("second_order", "the paddle would move " + describe(target_reach) + " m, more than half the tank length (Ursell number " +
-                               describe(w.ursell) + ": use \"auto\")");
   if (w.absorption && !(c.geometry.paddle_reach <= 0.5 * c.geometry.tank_length))
     s.fail("absorption_max_offset", "the paddle could move " + describe(c.geometry.paddle_reach) + " m (the target's " + describe(target_reach) +
                                         " m and this), more than half the tank length");
