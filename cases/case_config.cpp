@@ -282,7 +282,7 @@ void read_wavemaker(Section& top, CaseConfig& c) {
   w.absorption = s.boolean("absorption", false);
   if (w.absorption) {
     // the gauge's column must hold fluid beyond the paddle's own particles (one dx behind the face)
-    w.absorption_gauge = s.in_range("absorption_gauge", 2.0 * c.solver.dx, 0.25 * c.geometry.tank_length, 0.1);
+    w.absorption_gauge = s.in_range("absorption_gauge", 2.0 * c.solver.dx, 0.25 * c.geometry.tank_length, std::max(0.1, 2.0 * c.solver.dx));
     w.absorption_filter_time = s.in_range("absorption_filter_time", 0.0, w.period, w.absorption_gauge / std::sqrt(c.solver.g * w.depth));
     // a drift time below the period would pull against the absorption at the wave's own frequency
     w.absorption_drift_time = s.in_range("absorption_drift_time", w.period, 1e6, 5.0 * w.period);
