@@ -95,7 +95,7 @@ Plan make_plan(bool quick) {
     p.still_dx = {0.04, 0.03, 0.02};
     p.still_t_end = 1.0;
     p.flume_dx = {0.34 / 6, 0.34 / 7, 0.34 / 8};
-    p.flume_periods = 4;  // statistics from 2 periods on (the warm-up and the travel to G1): one wave
+    p.flume_periods = 5;  // statistics from 2 periods on (the warm-up and the travel to G1): two or three waves, so that one whole wave remains when absorption shifts the crossings
     p.flume_warmup = 1;
   } else {
     p.dambreak_dx = {0.01, 0.0075, 0.005};
