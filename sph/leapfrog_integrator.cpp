@@ -26,6 +26,8 @@ double LeapfrogIntegrator::step(Particles& P, grid::CellList& cells, Scheme& sch
   {
     const double *Ax = P.carried[ax].data(), *Az = P.carried[az].data(), *Dr = P.carried[drho].data();
     const double *Xu = P.carried[xu].data(), *Xw = P.carried[xw].data();
+    // the paddle's motion once per stage, not once per paddle particle (a sea sums hundreds of components)
+    const double paddle_x_dt = paddle ? paddle->position(t + dt) : 0.0, paddle_u_dt = paddle ? paddle->velocity(t + dt) : 0.0;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) {
       s0_.x[a] = P.x[a]; s0_.z[a] = P.z[a]; s0_.u[a] = P.u[a]; s0_.w[a] = P.w[a]; s0_.rho[a] = P.rho[a];
@@ -41,7 +43,7 @@ double LeapfrogIntegrator::step(Particles& P, grid::CellList& cells, Scheme& sch
       } else if (P.kind[a] == Kind::wall) {
         rho_half_[a] = walls_evolve ? wall_rho(P.rho[a] + half * Dr[a]) : P.rho[a];
         if (walls_evolve) P.rho[a] = wall_rho(rho_half_[a] + half * Dr[a]);
-        if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
+        if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle_x_dt; P.u[a] = paddle_u_dt; }
       }
     }
   }

@@ -17,6 +17,8 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   for (auto* v : {&s0_.x, &s0_.z, &s0_.u, &s0_.w, &s0_.rho}) v->resize(n);
   const std::vector<double>&x0_ = s0_.x, &z0_ = s0_.z, &u0_ = s0_.u, &w0_ = s0_.w, &rho0_ = s0_.rho;
   const Rates& R = rates_;
+  // the paddle's motion once per stage, not once per paddle particle (a sea sums hundreds of components)
+  const double paddle_x_half = paddle ? paddle->position(t + half) : 0.0, paddle_u_half = paddle ? paddle->velocity(t + half) : 0.0;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     s0_.x[a] = P.x[a]; s0_.z[a] = P.z[a]; s0_.u[a] = P.u[a]; s0_.w[a] = P.w[a]; s0_.rho[a] = P.rho[a];
@@ -28,7 +30,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
       P.rho[a] += half * R.drho[a];
     } else if (P.kind[a] == Kind::wall) {
       if (walls_evolve) P.rho[a] = wall_rho(P.rho[a] + half * R.drho[a]);
-      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + half); P.u[a] = paddle->velocity(t + half); }
+      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle_x_half; P.u[a] = paddle_u_half; }
     }
   }
 
@@ -50,6 +52,8 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
   adopt_stress(P, rates_);
+  // the paddle's motion once per stage, not once per paddle particle (a sea sums hundreds of components)
+  const double paddle_x_dt = paddle ? paddle->position(t + dt) : 0.0, paddle_u_dt = paddle ? paddle->velocity(t + dt) : 0.0;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     if (P.kind[a] == Kind::lost) continue;
@@ -57,7 +61,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
     const double rho = rho0_[a] * (2.0 - eps) / (2.0 + eps);
     if (P.kind[a] == Kind::wall) {
       if (walls_evolve) P.rho[a] = wall_rho(rho);
-      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
+      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle_x_dt; P.u[a] = paddle_u_dt; }
       continue;
     }
     P.rho[a] = rho;

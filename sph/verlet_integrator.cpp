@@ -14,6 +14,8 @@ double VerletIntegrator::step(Particles& P, grid::CellList& cells, Scheme& schem
   const double k = euler ? dt : 2.0 * dt, half_dt2 = 0.5 * dt * dt;
   const bool walls_evolve = scheme.wall_density_evolves();
   const Rates& R = rates_;
+  // the paddle's motion once per stage, not once per paddle particle (a sea sums hundreds of components)
+  const double paddle_x_dt = paddle ? paddle->position(t + dt) : 0.0, paddle_u_dt = paddle ? paddle->velocity(t + dt) : 0.0;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     const double u = P.u[a], w = P.w[a], rho = P.rho[a];
@@ -29,7 +31,7 @@ double VerletIntegrator::step(Particles& P, grid::CellList& cells, Scheme& schem
       P.rho[a] = rho_base + k * R.drho[a];
     } else if (P.kind[a] == Kind::wall) {
       if (walls_evolve) P.rho[a] = wall_rho(rho_base + k * R.drho[a]);
-      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle->position(t + dt); P.u[a] = paddle->velocity(t + dt); }
+      if (paddle && P.moving[a]) { P.x[a] = P.rest_x[a] + paddle_x_dt; P.u[a] = paddle_u_dt; }
     }
   }
   return dt;
