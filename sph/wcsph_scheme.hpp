@@ -100,21 +100,16 @@ class WcsphScheme final : public Scheme {
     int moved = 0;
     if constexpr (Wall::walls_from_ghosts) {
       if (!cells.in_order()) throw std::logic_error("WcsphScheme::keep_fluid_out_of_walls: the particles are not in the cell list's order");
-      const int indexed = static_cast<int>(cells.indexed()), nx = cells.nx(), nz = cells.nz();
-      // cells with a wall particle: a fluid particle with none in the 5 x 5 cells around it
-      // (its whole candidate area) skips the search
-      wall_cell_.assign(static_cast<std::size_t>(nx) * nz, 0);
-      for (int b = 0; b < indexed; ++b)
-        if (P.kind[b] == Kind::wall) wall_cell_[cells.cell_at(b)] = 1;
+      const int indexed = static_cast<int>(cells.indexed());
+      // a fluid particle that had no wall particle within the support at the last evaluation
+      // skips the search: to reach a wall surface since, it would have had to cross more
+      // than the support in one step (without an evaluation in this order: every one searches)
+      const bool known = near_wall_.size() == P.size();
       const double r2_max = r2_max_;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
       for (int a = 0; a < indexed; ++a) {
-        if (P.kind[a] != Kind::fluid) continue;
-        const int c = cells.cell_at(a), cx = c % nx, cz = c / nx;
-        bool near = false;
-        for (int jz = std::max(cz - 2, 0); jz <= std::min(cz + 2, nz - 1); ++jz)
-          for (int jx = std::max(cx - 2, 0); jx <= std::min(cx + 2, nx - 1); ++jx) near |= wall_cell_[jz * nx + jx] != 0;
-        if (!near) continue;
+        if (P.kind[a] != Kind::fluid || (known && !near_wall_[a])) continue;
+        const int c = cells.cell_at(a);
         int nearest = -1;
         double best = r2_max;
         const grid::CellList::Rows rows = cells.rows_of(c);
@@ -218,6 +213,7 @@ class WcsphScheme final : public Scheme {
     const int n = static_cast<int>(P.size());
     const int indexed = static_cast<int>(cells.indexed());
     double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
+    if constexpr (Wall::walls_from_ghosts) near_wall_.assign(n, 0);
     // static: each thread takes the contiguous half of the (cell-sorted) particles that the
     // integrator's static loops gave it, so it mostly reads lines its own core wrote. Dynamic
     // chunks balance the cheaper wall particles better but have each core read half its
@@ -236,6 +232,7 @@ class WcsphScheme final : public Scheme {
       if (ka == Kind::wall) wall_rates(V, s, cells, n, acc);
       else fluid_rates(V, s, cells, acc, grad);
       R.drho[a] = acc.drho;
+      if constexpr (Wall::walls_from_ghosts) near_wall_[a] = acc.walls > 0;
       if (ka == Kind::fluid) {
         R.ax[a] = acc.ax;
         R.az[a] = acc.az - g_;
@@ -278,7 +275,7 @@ class WcsphScheme final : public Scheme {
 
   // The sums of one fluid particle over a list of neighbours.
   struct FluidSums {
-    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0;
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0;
   };
 
   // Fluid particle a against the neighbours nb[0, m) (m a multiple of `lanes`; entries equal
@@ -295,8 +292,8 @@ class WcsphScheme final : public Scheme {
     const Diffusion diff = diff_;
     const Xsph xsph = xsph_;
     const Index a = s.a;
-    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0;
-#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz) reduction(max : mu)
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0;
+#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz, walls) reduction(max : mu)
     for (int j = 0; j < m; ++j) {
       const Index b = nb[j];
       const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
@@ -310,6 +307,7 @@ class WcsphScheme final : public Scheme {
       if constexpr (Diffusion::active) diff(V, s, q, fluid_only);
       if constexpr (Xsph::active) xsph(V, s, q, fluid_only);
       const double fl = live * V.fluid[b];
+      walls += live - fl;  // a neighbour that is not fluid: a wall particle (lost ones are not in the rows)
       if constexpr (Wall::walls_as_fluid) {
         ax += all.ax + fl * fluid_only.ax; az += all.az + fl * fluid_only.az; drho += all.drho + fl * fluid_only.drho;
       } else {
@@ -322,7 +320,7 @@ class WcsphScheme final : public Scheme {
         gux -= q.ux * VF * rx; guz -= q.ux * VF * rz; gwx -= q.uz * VF * rx; gwz -= q.uz * VF * rz;
       }
     }
-    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz};
+    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls};
   }
 
   // Fluid particle a: its neighbours within the support, gathered from its rows into a short
@@ -337,6 +335,7 @@ class WcsphScheme final : public Scheme {
       const FluidSums f = fluid_sums(V, s, nb, m);
       acc.ax += f.ax; acc.az += f.az; acc.drho += f.drho; acc.xu += f.xu; acc.xw += f.xw;
       acc.mu_max = std::max(acc.mu_max, f.mu);
+      acc.walls += f.walls;
       grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
       m = 0;
     };
@@ -465,7 +464,7 @@ class WcsphScheme final : public Scheme {
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
-  std::vector<std::uint8_t> wall_cell_;  // keep_fluid_out_of_walls: cells holding a wall particle
+  std::vector<std::uint8_t> near_wall_;  // a wall particle within the support at the last evaluation (mDBC)
 };
 
 }  // namespace surfsph::sph
