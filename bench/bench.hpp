@@ -4,6 +4,7 @@
 // folder only, removed).
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,12 @@ std::filesystem::path find_file(const std::filesystem::path& file);
 // no particle output; dx (and with it h) and t_end replaced where the argument is > 0.
 cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, double t_end,
                                   const std::vector<std::string>& sets = {});
+// A variant of `dissipation` or `progressive`: the case with the variant's and the user's --set
+// keys at dx, or, where the reader refuses that combination (mDBC walls without density
+// diffusion, say), nothing, after a row "VARIANT DX  refused: REASON": the table goes on.
+std::optional<cases::CaseConfig> load_variant_case(const std::filesystem::path& file, const char* variant, double dx,
+                                                   const std::vector<std::string>& variant_sets,
+                                                   const std::vector<std::string>& user_sets);
 
 // One run with no files and no progress line, on `threads` threads (0: OpenMP's default),
 // with the solver's own description of the scheme it assembled (to confirm the set-up).

@@ -83,6 +83,20 @@ cases::CaseConfig load_bench_case(const std::filesystem::path& file, double dx, 
   return c;
 }
 
+std::optional<cases::CaseConfig> load_variant_case(const std::filesystem::path& file, const char* variant, double dx,
+                                                   const std::vector<std::string>& variant_sets,
+                                                   const std::vector<std::string>& user_sets) {
+  std::vector<std::string> sets = variant_sets;
+  sets.insert(sets.end(), user_sets.begin(), user_sets.end());
+  try {
+    return load_bench_case(file, dx, 0.0, sets);
+  } catch (const cases::CaseError& e) {
+    std::printf("%-15s %7.4f  refused: %s\n", variant, dx, e.what());
+    std::fflush(stdout);
+    return std::nullopt;
+  }
+}
+
 Run run_case(const cases::CaseConfig& c, int threads) {
   app::CaseRun run(c, app::RunOptions{.threads = threads, .tune_threads = false, .progress = false});
   Run r;

@@ -146,9 +146,9 @@ int dissipation(const DissipationOptions& o) {
               "bed_bl/T", "T/T_lin-1", "E0/E_lin", "dE_tot/E0", "noise", "wall_s", "steps");
   for (const DissipationVariant* v : chosen)
     for (double dx : o.dx) {
-      std::vector<std::string> sets = v->sets;
-      sets.insert(sets.end(), o.sets.begin(), o.sets.end());
-      cases::CaseConfig c = load_bench_case(o.case_file, dx, 0.0, sets);
+      std::optional<cases::CaseConfig> loaded = load_variant_case(o.case_file, v->name, dx, v->sets, o.sets);
+      if (!loaded) continue;
+      cases::CaseConfig& c = *loaded;
       c.output.particles = false;
       c.coupling.gauges.gauges.clear();
       c.coupling.grid.enabled = false;

@@ -103,9 +103,9 @@ int progressive(const ProgressiveOptions& o) {
               "visc/lam", "bed_bl/lam", "fit_rms", "gauges", "wall_s", "steps");
   for (const DissipationVariant* v : chosen)
     for (double dx : o.dx) {
-      std::vector<std::string> sets = v->sets;
-      sets.insert(sets.end(), o.sets.begin(), o.sets.end());
-      cases::CaseConfig c = load_bench_case(o.case_file, dx, 0.0, sets);
+      std::optional<cases::CaseConfig> loaded = load_variant_case(o.case_file, v->name, dx, v->sets, o.sets);
+      if (!loaded) continue;
+      cases::CaseConfig& c = *loaded;
       if (!c.wavemaker.enabled || c.coupling.gauges.gauges.size() < 3)
         throw cases::CaseError(o.case_file + ": needs a [wavemaker] and at least three [gauges] points along the flat bed");
       c.coupling.grid.enabled = false;

@@ -300,3 +300,22 @@ TEST(ProgressiveWave, DecayMeasurementRecoversAKnownRate) {
   EXPECT_LT(p.loss_viscous, 1e-4);
   EXPECT_LT(p.loss_bed, 0.01);
 }
+
+// A variant the reader refuses on the case file's scheme (no density diffusion with mDBC walls)
+// becomes a "refused" row and the table goes on; the others load with their keys applied.
+TEST(StandingWave, RefusedVariantIsARowNotTheEndOfTheTable) {
+  const std::string file = "cases/standing_wave.toml";
+  const std::vector<const bench::DissipationVariant*> all = bench::choose_variants({"no_diffusion", "xsph"});
+  ASSERT_EQ(all.size(), 2u);
+  ::testing::internal::CaptureStdout();
+  const std::optional<cases::CaseConfig> refused = bench::load_variant_case(file, all[0]->name, 0.02, all[0]->sets, {});
+  const std::string row = ::testing::internal::GetCapturedStdout();
+  EXPECT_FALSE(refused.has_value());
+  EXPECT_NE(row.find("no_diffusion"), std::string::npos) << row;
+  EXPECT_NE(row.find("refused:"), std::string::npos) << row;
+  EXPECT_NE(row.find("density diffusion"), std::string::npos) << row;
+  const std::optional<cases::CaseConfig> xsph = bench::load_variant_case(file, all[1]->name, 0.02, all[1]->sets, {"time.t_end=0.5"});
+  ASSERT_TRUE(xsph.has_value());
+  EXPECT_DOUBLE_EQ(xsph->solver.xsph_eps, 0.5);
+  EXPECT_DOUBLE_EQ(xsph->solver.dx, 0.02);
+}
