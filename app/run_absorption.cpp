@@ -15,8 +15,7 @@ const char* kAbsorptionHeader = "t_s,paddle_x_m,offset_m,u_corr_m_per_s,eta_meas
 PaddleAbsorption::PaddleAbsorption(const cases::CaseConfig& cfg, sph::Simulation& sim, const std::vector<double>& state)
     : cfg_(cfg),
       sim_(sim),
-      target_(sph::TargetWave::make(cfg.wavemaker.period, cfg.wavemaker.height, cfg.wavemaker.depth, cfg.solver.g,
-                                    cfg.wavemaker.second_order, cfg.wavemaker.ramp_periods)),
+      target_(cases::target_wave(cfg.wavemaker, cfg.solver.g)),
       projector_(cfg.solver.kernel, cfg.solver.h, cfg.coupling.complete_kernel_sum, cfg.coupling.interior) {
   const cases::WavemakerConfig& w = cfg_.wavemaker;
   const sph::AbsorptionParams a{w.depth, cfg_.solver.g, w.absorption_filter_time, w.absorption_drift_time, w.absorption_max_offset,

@@ -416,4 +416,8 @@ sph::PistonMotion paddle_motion(const WavemakerConfig& w, double g) {
   return sph::PistonMotion::make(w.period, w.height, w.depth, g, w.second_order, w.ramp_periods);
 }
 
+sph::TargetWave target_wave(const WavemakerConfig& w, double g) {
+  return sph::TargetWave::make(w.period, w.height, w.depth, g, w.second_order, w.ramp_periods);
+}
+
 }  // namespace surfsph::cases

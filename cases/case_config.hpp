@@ -14,6 +14,7 @@
 #include "coupling/coupler.hpp"
 #include "coupling/pressure_probes.hpp"
 #include "sph/config.hpp"
+#include "sph/paddle_absorption_schaffer2000.hpp"
 #include "sph/piston_wavemaker.hpp"
 
 namespace surfsph::cases {
@@ -72,6 +73,9 @@ struct WavemakerConfig {
 
 // The paddle's motion for the case's wavemaker: PistonMotion::make or make_jonswap.
 sph::PistonMotion paddle_motion(const WavemakerConfig& w, double g);
+// The surface that motion makes in front of the paddle, for active absorption (regular waves
+// only: the reader refuses absorption with a JONSWAP sea).
+sph::TargetWave target_wave(const WavemakerConfig& w, double g);
 
 // [checkpoint]: when a run saves its whole state (checkpoint.h5 in the run folder) so that
 // `surfsph run CASE --restart RUN` continues it exactly. A checkpoint is also written when
