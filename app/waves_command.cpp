@@ -163,15 +163,13 @@ std::vector<analysis::OverturnSample> read_breaking_csv(const std::filesystem::p
 // Time for linear waves of this period to travel from the paddle (x = 0) to x at the group
 // velocity c_g = (w/k) (1 + 2kd / sinh 2kd) / 2 of the local still depth (0 past the shoreline).
 double travel_time(const cases::CaseConfig& c, double period, double x) {
-  const double g = c.solver.g > 0 ? c.solver.g : 9.81, w = 2.0 * std::numbers::pi / period;
+  const double g = c.solver.g > 0 ? c.solver.g : 9.81;
   const int n = 400;
   double t = 0;
   for (int i = 0; i < n; ++i) {
     const double xm = (i + 0.5) * x / n, d = c.still_water_level - c.geometry.bed_z(xm);
     if (!(d > 1e-3)) break;
-    const double k = sph::wavenumber(period, d, g), kd = k * d;
-    const double cg = 0.5 * (w / k) * (1.0 + 2.0 * kd / std::sinh(2.0 * kd));
-    t += (x / n) / cg;
+    t += (x / n) / sph::group_velocity(period, d, g);
   }
   return t;
 }

@@ -37,7 +37,7 @@ ProgressiveDecay progressive_decay(const std::filesystem::path& gauges_h5, const
   const double T = c.wavemaker.period, depth = c.still_water_level - c.geometry.bed_z(0.0), g = c.solver.g;
   const double k = sph::wavenumber(T, depth, g), omega = 2 * std::numbers::pi / T;
   d.wavelength = 2 * std::numbers::pi / k;
-  d.c_g = 0.5 * (omega / k) * (1 + 2 * k * depth / std::sinh(2 * k * depth));
+  d.c_g = sph::group_velocity(T, depth, g);
   // the standing wave's temporal rates at this k, made spatial by c_g
   cases::StandingWave w;
   w.k = k, w.omega = omega, w.d = depth;

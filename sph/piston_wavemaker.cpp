@@ -21,6 +21,11 @@ double wavenumber(double period, double depth, double g) {
   return k;
 }
 
+double group_velocity(double period, double depth, double g) {
+  const double k = wavenumber(period, depth, g), kd = k * depth;
+  return 0.5 * (2.0 * std::numbers::pi / period / k) * (1.0 + 2.0 * kd / std::sinh(2.0 * kd));
+}
+
 double piston_transfer(double kd) { return 2.0 * (std::cosh(2 * kd) - 1.0) / (std::sinh(2 * kd) + 2 * kd); }
 
 double madsen_second_order_amplitude(double height, double k, double depth) {

@@ -31,6 +31,8 @@ namespace surfsph::sph {
 
 // k from w^2 = g k tanh(k d) (Newton from the shallow- and deep-water guesses).
 double wavenumber(double period, double depth, double g);
+// Linear theory's group velocity c_g = (w/k) (1 + 2kd / sinh 2kd) / 2, m/s.
+double group_velocity(double period, double depth, double g);
 // H/S of a piston.
 double piston_transfer(double kd);
 // Amplitude of Madsen's second-order paddle motion, m.

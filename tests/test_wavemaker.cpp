@@ -32,6 +32,11 @@ TEST(Wavemaker, DispersionAndTransferFunctionForSF05) {
   EXPECT_NEAR(sph::piston_transfer(20.0), 2.0, 1e-12);
   // deep water: k = w^2 / g
   EXPECT_NEAR(sph::wavenumber(1.0, 50.0, g), std::pow(2 * std::numbers::pi, 2) / g, 1e-9);
+  // group velocity: half the phase speed in deep water, all of sqrt(g d) in shallow water,
+  // and at SF05's kd = 0.503 c_g = (w/k) (1 + 2kd / sinh 2kd) / 2 = 1.623 m/s (c = 1.755 m/s)
+  EXPECT_NEAR(sph::group_velocity(1.0, 50.0, g), 0.5 * g / (2 * std::numbers::pi), 1e-9);
+  EXPECT_NEAR(sph::group_velocity(200.0, 0.1, g) / std::sqrt(g * 0.1), 1.0, 1e-4);
+  EXPECT_NEAR(sph::group_velocity(T, d, g), 1.623, 0.001);
 }
 
 TEST(Wavemaker, MadsenSecondOrderAndTheRamp) {
