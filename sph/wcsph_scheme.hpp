@@ -103,7 +103,8 @@ class WcsphScheme final : public Scheme {
       const int indexed = static_cast<int>(cells.indexed());
       // a fluid particle that had no wall particle within the support at the last evaluation
       // skips the search: to reach a wall surface since, it would have had to cross more
-      // than the support in one step (without an evaluation in this order: every one searches)
+      // than the support in one step (before any evaluation: every one searches). The flag is
+      // the last evaluation's, in this order: keep_fluid_out_of_walls runs after a step's evaluation
       const bool known = near_wall_.size() == P.size();
       const double r2_max = r2_max_;
 #pragma omp parallel for schedule(static) reduction(+ : moved)
