@@ -303,6 +303,7 @@ void RunOutputs::write_summary(const RunResult& r, const PaddleAbsorption* absor
   j["lost_file"] = "lost.csv";
   j["fluid_outside_tank_max"] = r.outside_tank_max;
   j["fluid_put_back_from_walls"] = sim_.put_back_from_walls();  // corrections by boundary.keep_fluid_out (this process)
+  j["isolated_fluid_set_to_rest"] = sim_.isolated_set_to_rest();  // by boundary.isolated_at_rest (this process)
   j["max_speed_end_m_per_s"] = r.end.u_max;
   if (!r.front.t.empty()) j["front_file"] = "front.csv";
   if (cfg_.breaking.enabled) j["breaking_file"] = "breaking.csv";

@@ -149,11 +149,11 @@ const std::array<const char*, 18> kExtraLines{
 
 // Keys of every table ("table.key"), the optional ones too: a mutation adds one to its own
 // table with an odd value, which reaches range checks no shipped case spells out.
-const std::array<const char*, 76> kKnownKeys{
+const std::array<const char*, 77> kKnownKeys{
     "case.name", "geometry.tank_length", "geometry.tank_height", "geometry.bed", "guard.max_lost_fraction", "guard.dt_floor",
     "guard.max_particles", "fluid.rho0", "fluid.nu", "fluid.gamma", "fluid.gravity", "fluid.c0", "fluid.c0_coefficient",
     "fluid.c0_depth", "sph.kernel", "sph.dx", "sph.dx_over_h", "sph.viscosity", "sph.sps_cs", "sph.sps_ci", "sph.alpha",
-    "sph.density", "sph.delta", "sph.shepard_period", "sph.xsph_epsilon", "boundary.type", "boundary.layers", "boundary.keep_fluid_out",
+    "sph.density", "sph.delta", "sph.shepard_period", "sph.xsph_epsilon", "boundary.type", "boundary.layers", "boundary.keep_fluid_out", "boundary.isolated_at_rest",
     "boundary.repulsive_spacing", "time.t_end", "time.cfl", "time.output_interval", "time.fixed_dt", "time.settle",
     "time.settle_damping_time", "output.particles", "output.fields", "output.front_interval", "output.diagnostics_interval",
     "checkpoint.interval_steps", "checkpoint.interval_minutes", "wavemaker.period", "wavemaker.height", "wavemaker.stroke",

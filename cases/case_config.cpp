@@ -241,6 +241,10 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     s.keep_fluid_out = b.boolean("keep_fluid_out", s.wall == sph::WallType::mdbc);
     if (s.keep_fluid_out && s.wall != sph::WallType::mdbc)
       b.fail("keep_fluid_out", "applies only with type = \"mdbc\" (the walls whose particles know where their surface is)");
+    s.isolated_at_rest = b.boolean("isolated_at_rest", s.wall == sph::WallType::mdbc);
+    if (s.isolated_at_rest && s.wall != sph::WallType::mdbc)
+      b.fail("isolated_at_rest", "applies only with type = \"mdbc\" (dynamic walls push a lone particle back through its own "
+                                 "density; repulsive walls do not use it)");
     s.wall_spacing = b.positive("repulsive_spacing", 0.5 * s.dx);
     if (s.wall_spacing > s.dx) b.fail("repulsive_spacing", "must not exceed dx, or fluid leaks between wall particles");
     if (s.wall_spacing < 0.1 * s.dx) b.fail("repulsive_spacing", "must be at least dx/10 (it sets the number of wall particles)");

@@ -36,6 +36,7 @@ struct SolverConfig {
   ShiftingType shifting = ShiftingType::none;  // particle shifting once per step (shifting_sun2017.hpp)
   double shifting_mach = 0.1;  // Ma in its coefficient CFL · Ma · (2h)²
   bool keep_fluid_out = false;  // mDBC: fluid found behind the wall surface put back on it (wall_containment.hpp)
+  bool isolated_at_rest = false;  // mDBC: a fluid particle with no fluid neighbour takes rho0 after each step
   double wall_spacing = 0.005;  // Δb of repulsive walls
   int repulsive_power = 0;      // their resting profile: 0 Monaghan & Kos's R̂, n the inverse power q^-n - 1
   double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold

@@ -35,6 +35,7 @@ struct Acc {
   double ax = 0, az = 0, drho = 0, xu = 0, xw = 0;
   double mu_max = 0;  // max_b |h u_ab.r_ab / (r^2 + eta^2)|, for the time step
   double walls = 0;   // neighbours within the support that are not fluid (mDBC's fluid: for keep_fluid_out_of_walls)
+  double fluids = 0;  // fluid neighbours within the support (mDBC: for rest_isolated_fluid)
 };
 
 // A policy that adds nothing; `active` lets the scheme skip work at compile time.

@@ -33,6 +33,12 @@ class Scheme {
   // the boundary treatment has such a surface (mDBC); returns how many it moved. `cells` must
   // be in P's order (built at the last evaluation, the particles moved within its skin since).
   virtual int keep_fluid_out_of_walls(Particles&, const grid::CellList&) { return 0; }
+  // Gives every fluid particle that had no other fluid particle within its support at the last
+  // evaluation the rest density, where the boundary treatment asks for it (mDBC); returns how
+  // many. Such a particle is a drop at the ambient pressure: its continuity-integrated density
+  // measures only its approach to the walls, whose mDBC density is its own (it is their ghost
+  // nodes' only fluid), so on a dry bed it bounces on a density spring that gains energy.
+  virtual int rest_isolated_fluid(Particles&) { return 0; }
   virtual double support() const = 0;
   // Whether wall particles' densities follow continuity (dynamic walls); otherwise the
   // integrator leaves them as they are (repulsive: rho0; mDBC: set by prepare_walls).

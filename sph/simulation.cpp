@@ -27,6 +27,7 @@ const StepReport& Simulation::step() {
   time_ += last_dt_;
   ++steps_;
   if (cfg_.keep_fluid_out) put_back_ += scheme_->keep_fluid_out_of_walls(P_, cells_);
+  if (cfg_.isolated_at_rest) rested_ += scheme_->rest_isolated_fluid(P_);
   cells_current_ = false;
   if (cfg_.density == DensityTreatment::shepard && steps_ % cfg_.shepard_period == 0)
     scheme_->shepard_filter(P_, current_cells());

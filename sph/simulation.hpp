@@ -74,6 +74,8 @@ class Simulation {
   std::int64_t mid_step_sorts() const { return integrator_->mid_step_sorts(); }
   // Fluid particles put back on a wall's surface (boundary.keep_fluid_out), by this process.
   std::int64_t put_back_from_walls() const { return put_back_; }
+  // Isolated fluid particles given the rest density (boundary.isolated_at_rest), by this process.
+  std::int64_t isolated_set_to_rest() const { return rested_; }
   // The share of this process's evaluations whose step the force criterion bound.
   double force_limited_fraction() const {
     const auto n = integrator_->evaluations();
@@ -108,6 +110,7 @@ class Simulation {
   double time_ = 0, last_dt_ = 0;
   std::int64_t steps_ = 0;
   std::int64_t put_back_ = 0;
+  std::int64_t rested_ = 0;
   bool cells_current_ = false;
   std::vector<std::uint8_t> skip_;  // scratch, kept to avoid allocating in the step loop
   std::vector<int> order_;

@@ -128,6 +128,19 @@ class WcsphScheme final : public Scheme {
     return moved;
   }
 
+  int rest_isolated_fluid(Particles& P) override {
+    int rested = 0;
+    if constexpr (Wall::walls_from_ghosts) {
+      if (isolated_.size() != P.size()) return 0;  // no evaluation yet: after one, every step has its flags
+      const int n = static_cast<int>(P.size());
+      const double rho0 = eos_.rho0;
+#pragma omp parallel for schedule(static) reduction(+ : rested)
+      for (int a = 0; a < n; ++a)
+        if (isolated_[a] && P.kind[a] == Kind::fluid) { P.rho[a] = rho0; ++rested; }
+    }
+    return rested;
+  }
+
   void shepard_filter(Particles& P, const grid::CellList& cells) override {
     const int n = static_cast<int>(P.size());
     filtered_.resize(n);
@@ -214,7 +227,7 @@ class WcsphScheme final : public Scheme {
     const int n = static_cast<int>(P.size());
     const int indexed = static_cast<int>(cells.indexed());
     double acc2_max = 0.0, dt_cv = std::numeric_limits<double>::infinity();
-    if constexpr (Wall::walls_from_ghosts) near_wall_.assign(n, 0);
+    if constexpr (Wall::walls_from_ghosts) { near_wall_.assign(n, 0); isolated_.assign(n, 0); }
     // static: each thread takes the contiguous half of the (cell-sorted) particles that the
     // integrator's static loops gave it, so it mostly reads lines its own core wrote. Dynamic
     // chunks balance the cheaper wall particles better but have each core read half its
@@ -233,7 +246,10 @@ class WcsphScheme final : public Scheme {
       if (ka == Kind::wall) wall_rates(V, s, cells, n, acc);
       else fluid_rates(V, s, cells, acc, grad);
       R.drho[a] = acc.drho;
-      if constexpr (Wall::walls_from_ghosts) near_wall_[a] = acc.walls > 0;
+      if constexpr (Wall::walls_from_ghosts) {
+        near_wall_[a] = acc.walls > 0;
+        isolated_[a] = ka == Kind::fluid && acc.fluids == 0;
+      }
       if (ka == Kind::fluid) {
         R.ax[a] = acc.ax;
         R.az[a] = acc.az - g_;
@@ -276,7 +292,7 @@ class WcsphScheme final : public Scheme {
 
   // The sums of one fluid particle over a list of neighbours.
   struct FluidSums {
-    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0;
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0, fluids = 0;
   };
 
   // Fluid particle a against the neighbours nb[0, m) (m a multiple of `lanes`; entries equal
@@ -293,8 +309,8 @@ class WcsphScheme final : public Scheme {
     const Diffusion diff = diff_;
     const Xsph xsph = xsph_;
     const Index a = s.a;
-    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0;
-#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz, walls) reduction(max : mu)
+    double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0, fluids = 0;
+#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz, walls, fluids) reduction(max : mu)
     for (int j = 0; j < m; ++j) {
       const Index b = nb[j];
       const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
@@ -308,7 +324,10 @@ class WcsphScheme final : public Scheme {
       if constexpr (Diffusion::active) diff(V, s, q, fluid_only);
       if constexpr (Xsph::active) xsph(V, s, q, fluid_only);
       const double fl = live * V.fluid[b];
-      walls += live - fl;  // a neighbour that is not fluid: a wall particle (lost ones are not in the rows)
+      if constexpr (Wall::walls_from_ghosts) {  // what keep_fluid_out_of_walls and rest_isolated_fluid read
+        walls += live - fl;  // a neighbour that is not fluid: a wall particle (lost ones are not in the rows)
+        fluids += fl;
+      }
       if constexpr (Wall::walls_as_fluid) {
         ax += all.ax + fl * fluid_only.ax; az += all.az + fl * fluid_only.az; drho += all.drho + fl * fluid_only.drho;
       } else {
@@ -321,7 +340,7 @@ class WcsphScheme final : public Scheme {
         gux -= q.ux * VF * rx; guz -= q.ux * VF * rz; gwx -= q.uz * VF * rx; gwz -= q.uz * VF * rz;
       }
     }
-    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls};
+    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls, fluids};
   }
 
   // Fluid particle a: its neighbours within the support, gathered from its rows into a short
@@ -337,6 +356,7 @@ class WcsphScheme final : public Scheme {
       acc.ax += f.ax; acc.az += f.az; acc.drho += f.drho; acc.xu += f.xu; acc.xw += f.xw;
       acc.mu_max = std::max(acc.mu_max, f.mu);
       acc.walls += f.walls;
+      acc.fluids += f.fluids;
       grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
       m = 0;
     };
@@ -466,6 +486,7 @@ class WcsphScheme final : public Scheme {
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
   std::vector<std::uint8_t> near_wall_;  // a wall particle within the support at the last evaluation (mDBC)
+  std::vector<std::uint8_t> isolated_;   // a fluid particle with no fluid neighbour at the last evaluation (mDBC)
 };
 
 }  // namespace surfsph::sph

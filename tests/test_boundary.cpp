@@ -393,3 +393,51 @@ TEST(Repulsive, ProbesReadTheWallsLoadInStillWater) {
     EXPECT_EQ(r.lost, 0u);
   }
 }
+
+// A drop of one particle falling 5 cm onto a dry mDBC bed (10 mm, h = 1.72 dx, the flume's
+// leapfrog and containment; 0.6 s). With no fluid neighbour its continuity-integrated density
+// measures only its approach to the walls, which read that same density from their ghost
+// nodes: without boundary.isolated_at_rest it bounces on that density spring, back up to the
+// height it fell from (the swash's lone particles of sf05_breaking.md). With it the drop lies on the bed.
+TEST(Mdbc, ALoneDropComesToRestOnADryBed) {
+  struct Outcome { double rho_swing = 0, speed_end = 0, z_end_max = 0, kinetic_max = 0; std::int64_t rested = 0; };
+  auto drop = [](bool at_rest) {
+    const std::string toml =
+        "[geometry]\ntank_length = 0.6\ntank_height = 0.5\n[[geometry.fluid]]\nx = [0.3, 0.31]\nz = [0.05, 0.06]\n"
+        "[fluid]\nc0 = 18.26\n[sph]\ndx = 0.01\ndx_over_h = 0.58\nkernel = \"wendland\"\ndensity = \"fourtakas2019\"\n"
+        "viscosity = \"laminar+sps\"\n[boundary]\ntype = \"mdbc\"\nlayers = 4\nisolated_at_rest = " +
+        std::string(at_rest ? "true" : "false") + "\n[time]\nt_end = 0.6\ncfl = 0.3\nintegrator = \"leapfrog\"\n";
+    const cases::CaseConfig c = cases::load_case(surfsph::testing::write_case("lone_drop", toml));
+    cases::Scene scene = cases::build_scene(c);
+    EXPECT_EQ(scene.fluid, 1u);
+    sph::Simulation sim(c.solver, std::move(scene.particles), scene.box);
+    const double rho0 = c.solver.rho0, g = c.solver.g, z0 = 0.055;
+    Outcome o;
+    while (sim.time() < c.t_end) {
+      sim.step();
+      const sph::Particles& P = sim.particles();
+      for (std::size_t a = 0; a < P.size(); ++a) {
+        if (P.kind[a] != sph::Kind::fluid) continue;
+        const double speed = std::hypot(P.u[a], P.w[a]);
+        if (sim.time() > 0.15) o.rho_swing = std::max(o.rho_swing, std::abs(P.rho[a] / rho0 - 1.0));
+        o.kinetic_max = std::max(o.kinetic_max, 0.5 * speed * speed / (g * z0));  // in units of the fall's
+        if (sim.time() > 0.4) o.z_end_max = std::max(o.z_end_max, P.z[a]);
+        o.speed_end = speed;
+      }
+    }
+    o.rested = sim.isolated_set_to_rest();
+    return o;
+  };
+  const Outcome off = drop(false), on = drop(true);
+  std::printf("  lone drop, isolated_at_rest off: density swing %.1f %%, kinetic max %.2f of the fall's, z after 0.4 s up to %.1f mm, "
+              "speed at the end %.2f m/s\n", 100 * off.rho_swing, off.kinetic_max, 1e3 * off.z_end_max, off.speed_end);
+  std::printf("  lone drop, isolated_at_rest on:  density swing %.1f %%, kinetic max %.2f of the fall's, z after 0.4 s up to %.1f mm, "
+              "speed at the end %.2f m/s (%lld steps set to rest)\n", 100 * on.rho_swing, on.kinetic_max, 1e3 * on.z_end_max,
+              on.speed_end, static_cast<long long>(on.rested));
+  EXPECT_GT(off.z_end_max, 0.5 * 0.055);  // the spring this test exists for: it bounces back up to more than half its fall
+  EXPECT_LT(on.kinetic_max, 1.02);       // never more than the fall gave it
+  EXPECT_LT(on.z_end_max, 0.01);         // on the bed (its surface is z = 0), not bouncing
+  EXPECT_LT(on.speed_end, 0.05);
+  EXPECT_GT(on.rested, 0);
+  EXPECT_EQ(off.rested, 0);
+}
