@@ -170,6 +170,8 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     for (const auto& b : g.fluid) depth = std::max(depth, b.z1 - std::min(b.z0, g.bed_z(0.5 * (b.x0 + b.x1))));
     depth = fl.positive("c0_depth", depth);
     s.depth = depth;
+    s.still_level = 0;
+    for (const auto& b : g.fluid) s.still_level = std::max(s.still_level, b.z1);
     if (has_c0) {
       s.c0 = fl.positive("c0");
     } else {
@@ -217,11 +219,15 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     s.sps_cs = sp.in_range("sps_cs", 0.0, 0.5, 0.12);
     s.sps_ci = sp.in_range("sps_ci", 0.0, 0.1, 0.0066);
     s.alpha = sp.in_range("alpha", 0.0, 1.0, 0.02);
-    const std::string dens = sp.choice("density", {"none", "shepard", "molteni2009", "fourtakas2019"}, "none");
+    const std::string dens = sp.choice("density", {"none", "shepard", "molteni2009", "fourtakas2019", "antuono2010"}, "none");
     s.density = dens == "shepard" ? sph::DensityTreatment::shepard
               : dens == "molteni2009" ? sph::DensityTreatment::molteni2009
-              : dens == "fourtakas2019" ? sph::DensityTreatment::fourtakas2019 : sph::DensityTreatment::none;
+              : dens == "fourtakas2019" ? sph::DensityTreatment::fourtakas2019
+              : dens == "antuono2010" ? sph::DensityTreatment::antuono2010 : sph::DensityTreatment::none;
     s.delta = sp.in_range("delta", 0.0, 1.0, 0.1);
+    s.renormalise_where_cut = sp.boolean("renormalise_where_cut", false);
+    if (s.renormalise_where_cut && s.density != sph::DensityTreatment::fourtakas2019)
+      sp.fail("renormalise_where_cut", "applies only with density = \"fourtakas2019\" (\"antuono2010\" renormalises everywhere)");
     s.shepard_period = static_cast<int>(sp.integer("shepard_period", 1, 100000, 30));
     s.xsph_eps = sp.in_range("xsph_epsilon", 0.0, 1.0, 0.0);
     s.shifting = sp.choice("shifting", {"none", "sun2017"}, "none") == "sun2017" ? sph::ShiftingType::sun2017 : sph::ShiftingType::none;
@@ -233,8 +239,8 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     Section b = top.table("boundary");
     const std::string wall = b.choice("type", {"dynamic", "mdbc", "repulsive"}, "dynamic");
     s.wall = wall == "repulsive" ? sph::WallType::repulsive : wall == "mdbc" ? sph::WallType::mdbc : sph::WallType::dynamic;
-    if (s.wall == sph::WallType::mdbc && s.density != sph::DensityTreatment::molteni2009 && s.density != sph::DensityTreatment::fourtakas2019)
-      b.fail("type", "\"mdbc\" needs density diffusion (sph.density = \"fourtakas2019\" or \"molteni2009\"), as English et al. (2021) "
+    if (s.wall == sph::WallType::mdbc && (s.density == sph::DensityTreatment::none || s.density == sph::DensityTreatment::shepard))
+      b.fail("type", "\"mdbc\" needs density diffusion (sph.density = \"fourtakas2019\", \"antuono2010\" or \"molteni2009\"), as English et al. (2021) "
                      "use it: without it the wall densities, extrapolated from the fluid's, feed its density noise back and still "
                      "water turns unstable within 0.2 s");
     g.wall_layers = static_cast<int>(b.integer("layers", 1, 8, 2));

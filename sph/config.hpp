@@ -7,7 +7,7 @@ namespace surfsph::sph {
 
 enum class KernelType { cubic, wendland };
 enum class ViscosityType { artificial, laminar, laminar_sps };
-enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019 };
+enum class DensityTreatment { none, shepard, molteni2009, fourtakas2019, antuono2010 };
 enum class WallType { dynamic, repulsive, mdbc };
 enum class ShiftingType { none, sun2017 };
 enum class IntegratorType { symplectic, leapfrog, verlet };
@@ -31,6 +31,8 @@ struct SolverConfig {
   double nu = 1e-6;          // laminar viscosity, m^2/s
   double sps_cs = 0.12, sps_ci = 0.0066;  // SPS Smagorinsky and isotropic constants (Dl = dx)
   double delta = 0.1;        // density diffusion coefficient
+  bool renormalise_where_cut = false;  // Fourtakas diffusion: δ-SPH's renormalised gradient where the support is cut
+  double renormalise_det_full = 0.9;   // ... where det(L^-1) is at most this (density_diffusion_antuono2010.hpp)
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off
   ShiftingType shifting = ShiftingType::none;  // particle shifting once per step (shifting_sun2017.hpp)
@@ -40,6 +42,7 @@ struct SolverConfig {
   double wall_spacing = 0.005;  // Δb of repulsive walls
   int repulsive_power = 0;      // their resting profile: 0 Monaghan & Kos's R̂, n the inverse power q^-n - 1
   double depth = 0.3;           // reference depth d0 (the c0 depth): the still water repulsive walls hold
+  double still_level = 0.3;     // z of the still water's surface (the fluid blocks' top): δ-SPH's hydrostatic column
   double cfl = 0.2;
   IntegratorType integrator = IntegratorType::symplectic;
   int verlet_euler_steps = 10;  // Verlet: every this many steps an Euler step damps its parasitic mode

@@ -13,8 +13,8 @@ struct DensityDiffusionFourtakas2019 {
   double rho0, g_over_c0sq_gamma;  // rho0 g / B = gamma g / c0^2
   double inv_gamma;
   void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
-    // (1 + e)^(1/γ) - 1 to second order in e: e = rho0 g Δz / B is ~1e-5 across a kernel,
-    // so the neglected e^3 term is below round-off and no pow() is needed per pair.
+    // (1 + e)^(1/γ) - 1 to second order in e: e = rho0 g Δz / B is below 0.01 across a kernel at
+    // c0 = 10 sqrt(g d), so the neglected e^3 term is about 1e-5 of the result: no pow() per pair.
     const double e = g_over_c0sq_gamma * q.rz;  // q.rz = z_a - z_b
     const double rho_h = rho0 * inv_gamma * e * (1.0 + 0.5 * (inv_gamma - 1.0) * e);
     const double drho = (P.rho[q.b] - s.rho) - rho_h;

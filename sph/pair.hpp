@@ -17,6 +17,8 @@ struct ParticleView {
   const double* fluid;           // 1 for a fluid particle, 0 otherwise: a factor, not a branch, in SIMD loops
   const Kind* kind;
   const double *tau_xx = nullptr, *tau_xz = nullptr, *tau_zz = nullptr;  // SPS stress / rho of the previous evaluation (SPS only)
+  const double *grho_x = nullptr, *grho_z = nullptr;  // renormalised density gradient (δ-SPH diffusion only)
+  const double* rho_star = nullptr;                    // rho minus the still water's column (δ-SPH diffusion only)
 };
 
 struct Self {  // particle a

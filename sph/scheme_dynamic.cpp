@@ -1,4 +1,4 @@
-// make_scheme's 36 instantiations for dynamic walls (sph/scheme_factory.hpp).
+// make_scheme's 48 instantiations for dynamic walls (sph/scheme_factory.hpp).
 #include "sph/scheme_factory.hpp"
 
 namespace surfsph::sph {

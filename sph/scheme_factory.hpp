@@ -4,6 +4,7 @@
 // viscosities x 3 diffusions x 2 XSPH). Each treatment's 36 instantiations are compiled in
 // their own file (scheme_<wall>.cpp), so that a parallel build shares them out.
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -12,6 +13,7 @@
 #include "sph/boundary_dynamic_crespo2007.hpp"
 #include "sph/boundary_mdbc_english2021.hpp"
 #include "sph/boundary_repulsive_monaghan_kos1999.hpp"
+#include "sph/density_diffusion_antuono2010.hpp"
 #include "sph/density_diffusion_fourtakas2019.hpp"
 #include "sph/density_diffusion_molteni2009.hpp"
 #include "sph/kernels.hpp"
@@ -26,11 +28,14 @@ namespace surfsph::sph {
 namespace detail {
 template <class T>
 std::string name_of(const T& term) {
+  if constexpr (std::is_same_v<T, DensityDiffusionAntuono2010>)
+    if (std::isfinite(term.det_full)) return "density diffusion (Fourtakas et al. 2019), renormalised as in delta-SPH (Antuono et al. 2010) where the support is cut";
   if constexpr (std::is_same_v<T, ArtificialViscosityMonaghan1992>) return "artificial viscosity (Monaghan 1992)";
   else if constexpr (std::is_same_v<T, LaminarViscosityLoShao2002>) return "laminar viscosity (Lo & Shao 2002)";
   else if constexpr (std::is_same_v<T, LaminarSps>) return "laminar viscosity (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006)";
   else if constexpr (std::is_same_v<T, DensityDiffusionMolteni2009>) return "density diffusion (Molteni & Colagrossi 2009)";
   else if constexpr (std::is_same_v<T, DensityDiffusionFourtakas2019>) return "density diffusion (Fourtakas et al. 2019)";
+  else if constexpr (std::is_same_v<T, DensityDiffusionAntuono2010>) return "density diffusion, delta-SPH (Antuono et al. 2010)";
   else if constexpr (std::is_same_v<T, NoTerm>) return "";
   else if constexpr (std::is_same_v<T, BoundaryDynamicCrespo2007>) return "dynamic boundary particles (Crespo et al. 2007)";
   else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>)
@@ -46,7 +51,7 @@ std::unique_ptr<Scheme> make_scheme_with(const SolverConfig& c, const Wall& wall
   const double diff_coef = 2.0 * c.delta * c.h * c.c0;
   using KernelV = std::variant<CubicSpline, Wendland>;
   using ViscV = std::variant<ArtificialViscosityMonaghan1992, LaminarViscosityLoShao2002, LaminarSps>;
-  using DiffV = std::variant<NoTerm, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019>;
+  using DiffV = std::variant<NoTerm, DensityDiffusionMolteni2009, DensityDiffusionFourtakas2019, DensityDiffusionAntuono2010>;
 
   KernelV kernel = c.kernel == KernelType::cubic ? KernelV{CubicSpline(c.h)} : KernelV{Wendland(c.h)};
   ViscV visc = ViscV{ArtificialViscosityMonaghan1992{c.alpha, c.h}};
@@ -57,6 +62,14 @@ std::unique_ptr<Scheme> make_scheme_with(const SolverConfig& c, const Wall& wall
   if (c.density == DensityTreatment::molteni2009) diff = DensityDiffusionMolteni2009{diff_coef};
   if (c.density == DensityTreatment::fourtakas2019)
     diff = DensityDiffusionFourtakas2019{diff_coef, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma};
+  const DensityDiffusionAntuono2010 renormalised{diff_coef, c.rho0, c.gamma * c.g / (c.c0 * c.c0), 1.0 / c.gamma, c.still_level,
+                                                 std::numeric_limits<double>::infinity()};
+  if (c.density == DensityTreatment::antuono2010) diff = renormalised;
+  if (c.density == DensityTreatment::fourtakas2019 && c.renormalise_where_cut) {  // Fourtakas' inside, δ-SPH's where cut
+    DensityDiffusionAntuono2010 d = renormalised;
+    d.det_full = c.renormalise_det_full;
+    diff = d;
+  }
   const bool xsph_on = c.xsph_eps > 0.0;
 
   return std::visit(

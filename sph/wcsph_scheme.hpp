@@ -67,6 +67,10 @@ class WcsphScheme final : public Scheme {
     derive(P);
     R.resize(n);
     ParticleView V = view(P);
+    if constexpr (needs_density_gradient) {
+      density_gradient(P, cells);
+      V.grho_x = grho_x_.data(); V.grho_z = grho_z_.data(); V.rho_star = rho_star_.data();
+    }
     std::vector<double> boot_xx, boot_xz, boot_zz;  // SPS: a first evaluation's stress (else empty)
     if constexpr (has_stress) {
       R.tau_xx.resize(n); R.tau_xz.resize(n); R.tau_zz.resize(n); nu_t_.resize(n);
@@ -416,6 +420,59 @@ class WcsphScheme final : public Scheme {
     }
   }
 
+  // δ-SPH diffusion: every fluid particle's renormalised density gradient over its fluid
+  // neighbours, before the pair loop that reads it for both particles of a pair. The
+  // neighbours are gathered as fluid_rates gathers them, the sums in SIMD over the list.
+  void density_gradient(const Particles& P, const grid::CellList& cells) {
+    const int n = static_cast<int>(P.size());
+    const int indexed = static_cast<int>(cells.indexed());
+    grho_x_.assign(n, 0.0);
+    grho_z_.assign(n, 0.0);
+    rho_star_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) rho_star_[a] = P.rho[a] - diff_.column(P.z[a]);
+    ParticleView V = view(P);
+    V.rho_star = rho_star_.data();
+    const double r2_max = r2_max_;
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < indexed; ++a) {
+      if (P.kind[a] != Kind::fluid) continue;
+      constexpr int capacity = 128, chunk = 32;
+      Index nb[capacity];
+      int m = 0;
+      typename Diffusion::GradientSums sums;
+      auto flush = [&] {
+        while (m % lanes) nb[m++] = a;  // padding
+        gradient_sums(V, a, nb, m, sums);
+        m = 0;
+      };
+      const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(a));
+      for (int k = 0; k < rows.count; ++k)
+        for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
+          const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
+          if (m + chunk + lanes > capacity) flush();
+          m = append_in_support(V.x, V.z, V.x[a], V.z[a], r2_max, a, lo, hi, nb, m);
+        }
+      flush();
+      diff_.gradient(sums, grho_x_[a], grho_z_[a]);
+    }
+  }
+  template <class Sums>
+  void gradient_sums(const ParticleView& view, Index a, const Index* nb, int m, Sums& out) const {
+    const ParticleView V = view;
+    const Kernel kernel = kernel_;
+    const double xa = V.x[a], za = V.z[a], rho_a = V.rho_star[a];
+    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+#pragma omp simd reduction(+ : mxx, mxz, mzz, gx, gz)
+    for (int j = 0; j < m; ++j) {
+      const Index b = nb[j];
+      const double rx = xa - V.x[b], rz = za - V.z[b], r = std::sqrt(rx * rx + rz * rz);
+      const double w = b != a ? V.fluid[b] : 0.0;  // fluid neighbours only; padding counts for nothing
+      Diffusion::add(w * V.vol[b] * kernel.grad_factor(r), rx, rz, V.rho_star[b] - rho_a, mxx, mxz, mzz, gx, gz);
+    }
+    out.mxx += mxx; out.mxz += mxz; out.mzz += mzz; out.gx += gx; out.gz += gz;
+  }
+
   // Pressure, P/rho^2 and sound speed once per particle, not once per pair.
   void derive(const Particles& P) {
     const int n = static_cast<int>(P.size());
@@ -468,6 +525,7 @@ class WcsphScheme final : public Scheme {
   }
 
   static constexpr bool has_stress = requires { Viscosity::needs_stress; };
+  static constexpr bool needs_density_gradient = requires { Diffusion::needs_density_gradient; };
   static constexpr bool has_wall_potential = requires(const Wall& w) { w.potential(0.0, 0.0, 0.0, 0.0); };
 
 
@@ -485,6 +543,7 @@ class WcsphScheme final : public Scheme {
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
+  std::vector<double> grho_x_, grho_z_, rho_star_;  // δ-SPH diffusion: renormalised gradient of rho - rho^H(z), and rho - rho^H(z)
   std::vector<std::uint8_t> near_wall_;  // a wall particle within the support at the last evaluation (mDBC)
   std::vector<std::uint8_t> isolated_;   // a fluid particle with no fluid neighbour at the last evaluation (mDBC)
 };

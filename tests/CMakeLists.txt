@@ -10,7 +10,7 @@ target_compile_definitions(surfsph_testing PUBLIC
   SURFSPH_BINARY="$<TARGET_FILE:surfsph>"
   SURFSPH_BUILD_DIR="${PROJECT_BINARY_DIR}")
 
-foreach(t kernels cell_list eos conservation boundary cases cli series_file grid projector coupling waves overturn wavemaker absorption restart fuzz turbulence dissipation threads reflection irregular
+foreach(t kernels cell_list eos conservation boundary cases cli series_file grid projector coupling waves overturn wavemaker absorption restart fuzz turbulence dissipation threads reflection irregular density_diffusion
         docs_commands)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE surfsph_testing GTest::gtest_main)

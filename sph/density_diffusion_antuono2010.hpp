@@ -1,0 +1,79 @@
+#pragma once
+// Density diffusion of the δ-SPH scheme (Antuono, Colagrossi, Marrone & Molteni 2010, Comput.
+// Phys. Commun. 181; Antuono, Colagrossi & Marrone 2012, Comput. Phys. Commun. 183):
+//   drho_a/dt += δ h c0 Σ_b ψ_ab (r_ba·∇_a W_ab) / (r_ab^2 + eta^2) V_b,
+//   ψ_ab = 2 (rho_b - rho_a) - (<∇rho>_a + <∇rho>_b)·(r_b - r_a),
+// with the renormalised gradient <∇rho>_a = L_a Σ_b (rho_b - rho_a) ∇_a W_ab V_b,
+// L_a = [Σ_b (r_b - r_a) ⊗ ∇_a W_ab V_b]^-1 (fluid neighbours). ψ vanishes for any linear
+// density field, also where the support is cut by the free surface or a wall: there Molteni's
+// and Fourtakas' terms act on the first moment of the cut kernel and move density between the
+// surface rows and the interior under waves, while this one leaves a linear field alone.
+// Here both are taken of rho* = rho - rho^H(z), the still water's Tait column
+// rho^H(z) = rho0 (1 + rho0 g (z_s - z) / B)^(1/γ) below the still level z_s removed as a
+// field, so that still water feels none: on rho itself the term acts on the column's
+// curvature (a sink of 0.16 kg/m^3/s inside a 10 mm lattice at c0 = 10 sqrt(g d)), and with
+// Fourtakas' pair difference rho_ba^H (referenced to the surface, so not the difference of a
+// field) the renormalised gradient turns its depth-dependent slope error into a source of the
+// same size. Fluid-fluid pairs only.
+//
+// With det_full finite it is Fourtakas' term where the support is full and δ-SPH's where it
+// is cut (this code's combination, `sph.renormalise_where_cut`): a particle whose det(L^-1)
+// exceeds det_full takes a zero gradient, which makes ψ_ab/2 = ρ*_b - ρ*_a for a pair of such
+// particles: Fourtakas' term with the column removed as a field. That Molteni-type operator
+// damps the interior's particle noise more than δ-SPH's, whose renormalised gradients carry
+// part of the noise and so cancel part of the term.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sph/pair.hpp"
+
+namespace surfsph::sph {
+
+struct DensityDiffusionAntuono2010 {
+  static constexpr bool active = true;
+  static constexpr bool needs_density_gradient = true;
+  double coef;                     // 2 δ h c0 (ψ/2 below)
+  double rho0, g_over_c0sq_gamma;  // rho0 g / B = gamma g / c0^2
+  double inv_gamma;
+  double still_level;              // z_s
+  double det_full = std::numeric_limits<double>::infinity();  // above it, a zero gradient (see above)
+
+  // Where det(L^-1) falls below this (about 1 with a full support, 0.25 under a flat free
+  // surface, 0.06 in a right-angled corner; a particle with one or two neighbours has next to
+  // none), the gradient is zero: the term then is Fourtakas' there.
+  static constexpr double det_min = 0.01;
+
+  // rho^H(z), once per particle
+  double column(double z) const {
+    return rho0 * std::pow(std::max(0.0, 1.0 + g_over_c0sq_gamma * (still_level - z)), inv_gamma);
+  }
+
+  // The sums of one particle's renormalised gradient; add() once per fluid neighbour b, with
+  // r_ab = r_a - r_b, ∇_a W_ab = r_ab F, VF = V_b F and d = rho*_b - rho*_a (inlined
+  // into the scheme's SIMD loop).
+  struct GradientSums {
+    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+  };
+  static void add(double VF, double rx, double rz, double d, double& mxx, double& mxz, double& mzz, double& gx, double& gz) {
+    // (r_b - r_a) ⊗ ∇_a W V_b = -(r_ab ⊗ r_ab) F V_b: symmetric
+    mxx -= rx * rx * VF; mxz -= rx * rz * VF; mzz -= rz * rz * VF;
+    gx += d * rx * VF; gz += d * rz * VF;
+  }
+  void gradient(const GradientSums& s, double& gx, double& gz) const {
+    const double det = s.mxx * s.mzz - s.mxz * s.mxz;
+    if (!(det >= det_min) || det > det_full) { gx = gz = 0.0; return; }
+    const double inv = 1.0 / det;
+    gx = inv * (s.mzz * s.gx - s.mxz * s.gz);
+    gz = inv * (s.mxx * s.gz - s.mxz * s.gx);
+  }
+
+  void operator()(const ParticleView& P, const Self& s, const Pair& q, Acc& acc) const {
+    // ψ/2 = (rho*_b - rho*_a) + (<∇rho*>_a + <∇rho*>_b)·r_ab / 2
+    const double psi = (P.rho_star[q.b] - P.rho_star[s.a]) +
+                       0.5 * ((P.grho_x[s.a] + P.grho_x[q.b]) * q.rx + (P.grho_z[s.a] + P.grho_z[q.b]) * q.rz);
+    acc.drho -= coef * psi * q.r2 * q.F * q.inv_r2e * P.vol[q.b];
+  }
+};
+
+}  // namespace surfsph::sph
