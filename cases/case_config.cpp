@@ -167,11 +167,13 @@ CaseConfig read_case(const std::filesystem::path& file, const std::vector<std::s
     const bool has_c0 = fl.has("c0"), has_coef = fl.has("c0_coefficient");
     if (has_c0 && has_coef) fl.fail("c0", "give either c0 or c0_coefficient, not both");
     double depth = 0;
-    for (const auto& b : g.fluid) depth = std::max(depth, b.z1 - std::min(b.z0, g.bed_z(0.5 * (b.x0 + b.x1))));
+    s.still_level = 0;
+    for (const auto& b : g.fluid) {
+      depth = std::max(depth, b.z1 - std::min(b.z0, g.bed_z(0.5 * (b.x0 + b.x1))));
+      s.still_level = std::max(s.still_level, b.z1);
+    }
     depth = fl.positive("c0_depth", depth);
     s.depth = depth;
-    s.still_level = 0;
-    for (const auto& b : g.fluid) s.still_level = std::max(s.still_level, b.z1);
     if (has_c0) {
       s.c0 = fl.positive("c0");
     } else {

@@ -32,7 +32,6 @@ struct SolverConfig {
   double sps_cs = 0.12, sps_ci = 0.0066;  // SPS Smagorinsky and isotropic constants (Dl = dx)
   double delta = 0.1;        // density diffusion coefficient
   bool renormalise_where_cut = false;  // Fourtakas diffusion: δ-SPH's renormalised gradient where the support is cut
-  double renormalise_det_full = 0.9;   // ... where det(L^-1) is at most this (density_diffusion_antuono2010.hpp)
   int shepard_period = 30;   // steps between Shepard filters
   double xsph_eps = 0.0;     // 0 = off
   ShiftingType shifting = ShiftingType::none;  // particle shifting once per step (shifting_sun2017.hpp)

@@ -10,18 +10,16 @@
 // surface rows and the interior under waves, while this one leaves a linear field alone.
 // Here both are taken of rho* = rho - rho^H(z), the still water's Tait column
 // rho^H(z) = rho0 (1 + rho0 g (z_s - z) / B)^(1/γ) below the still level z_s removed as a
-// field, so that still water feels none: on rho itself the term acts on the column's
-// curvature (a sink of 0.16 kg/m^3/s inside a 10 mm lattice at c0 = 10 sqrt(g d)), and with
-// Fourtakas' pair difference rho_ba^H (referenced to the surface, so not the difference of a
-// field) the renormalised gradient turns its depth-dependent slope error into a source of the
-// same size. Fluid-fluid pairs only.
+// field, so that still water feels none (on rho itself the term would act on the column's
+// curvature; Fourtakas' pair difference rho_ba^H is not the difference of a field). Fluid-fluid
+// pairs only.
 //
-// With det_full finite it is Fourtakas' term where the support is full and δ-SPH's where it
-// is cut (this code's combination, `sph.renormalise_where_cut`): a particle whose det(L^-1)
-// exceeds det_full takes a zero gradient, which makes ψ_ab/2 = ρ*_b - ρ*_a for a pair of such
-// particles: Fourtakas' term with the column removed as a field. That Molteni-type operator
-// damps the interior's particle noise more than δ-SPH's, whose renormalised gradients carry
-// part of the noise and so cancel part of the term.
+// With det_full finite it is Fourtakas' term inside and δ-SPH's where the support is cut (this
+// code's combination, `sph.renormalise_where_cut`): a particle whose det(L^-1) exceeds det_full
+// takes a zero gradient, so a pair of such particles gets ψ_ab/2 = ρ*_b - ρ*_a, Fourtakas' term
+// with the column as a field, which damps the interior's particle noise more than δ-SPH's
+// (whose renormalised gradients carry part of the noise). docs/validation/wavemaker.md has
+// what each does to the flume.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,6 +36,9 @@ struct DensityDiffusionAntuono2010 {
   double inv_gamma;
   double still_level;              // z_s
   double det_full = std::numeric_limits<double>::infinity();  // above it, a zero gradient (see above)
+  // det_full of the combination: a full support has about 1 (0.87-1.12 with the particles
+  // jittered by 0.2 dx), a row under a flat free surface 0.25
+  static constexpr double det_full_where_cut = 0.9;
 
   // Where det(L^-1) falls below this (about 1 with a full support, 0.25 under a flat free
   // surface, 0.06 in a right-angled corner; a particle with one or two neighbours has next to

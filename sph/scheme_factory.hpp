@@ -4,8 +4,8 @@
 // viscosities x 3 diffusions x 2 XSPH). Each treatment's 36 instantiations are compiled in
 // their own file (scheme_<wall>.cpp), so that a parallel build shares them out.
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <variant>
@@ -28,14 +28,15 @@ namespace surfsph::sph {
 namespace detail {
 template <class T>
 std::string name_of(const T& term) {
-  if constexpr (std::is_same_v<T, DensityDiffusionAntuono2010>)
-    if (std::isfinite(term.det_full)) return "density diffusion (Fourtakas et al. 2019), renormalised as in delta-SPH (Antuono et al. 2010) where the support is cut";
   if constexpr (std::is_same_v<T, ArtificialViscosityMonaghan1992>) return "artificial viscosity (Monaghan 1992)";
   else if constexpr (std::is_same_v<T, LaminarViscosityLoShao2002>) return "laminar viscosity (Lo & Shao 2002)";
   else if constexpr (std::is_same_v<T, LaminarSps>) return "laminar viscosity (Lo & Shao 2002) + SPS (Dalrymple & Rogers 2006)";
   else if constexpr (std::is_same_v<T, DensityDiffusionMolteni2009>) return "density diffusion (Molteni & Colagrossi 2009)";
   else if constexpr (std::is_same_v<T, DensityDiffusionFourtakas2019>) return "density diffusion (Fourtakas et al. 2019)";
-  else if constexpr (std::is_same_v<T, DensityDiffusionAntuono2010>) return "density diffusion, delta-SPH (Antuono et al. 2010)";
+  else if constexpr (std::is_same_v<T, DensityDiffusionAntuono2010>)
+    return std::isfinite(term.det_full)
+               ? "density diffusion (Fourtakas et al. 2019), renormalised as in delta-SPH (Antuono et al. 2010) where the support is cut"
+               : "density diffusion, delta-SPH (Antuono et al. 2010)";
   else if constexpr (std::is_same_v<T, NoTerm>) return "";
   else if constexpr (std::is_same_v<T, BoundaryDynamicCrespo2007>) return "dynamic boundary particles (Crespo et al. 2007)";
   else if constexpr (std::is_same_v<T, BoundaryRepulsiveMonaghanKos1999>)
@@ -67,7 +68,7 @@ std::unique_ptr<Scheme> make_scheme_with(const SolverConfig& c, const Wall& wall
   if (c.density == DensityTreatment::antuono2010) diff = renormalised;
   if (c.density == DensityTreatment::fourtakas2019 && c.renormalise_where_cut) {  // Fourtakas' inside, δ-SPH's where cut
     DensityDiffusionAntuono2010 d = renormalised;
-    d.det_full = c.renormalise_det_full;
+    d.det_full = DensityDiffusionAntuono2010::det_full_where_cut;
     diff = d;
   }
   const bool xsph_on = c.xsph_eps > 0.0;

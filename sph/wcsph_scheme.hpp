@@ -351,32 +351,28 @@ class WcsphScheme final : public Scheme {
   // list (append_in_support), then their terms in SIMD over the list (fluid_sums).
   void fluid_rates(const ParticleView& V, const Self& s, const grid::CellList& cells, Acc& acc,
                    VelocityGradient& grad) const {
-    constexpr int capacity = 128;  // a multiple of lanes; longer lists go in several batches
-    Index nb[capacity];
-    int m = 0;
-    auto flush = [&] {
-      while (m % lanes) nb[m++] = s.a;  // padding
+    auto take = [&](const Index* nb, int m) {
       const FluidSums f = fluid_sums(V, s, nb, m);
       acc.ax += f.ax; acc.az += f.az; acc.drho += f.drho; acc.xu += f.xu; acc.xw += f.xw;
       acc.mu_max = std::max(acc.mu_max, f.mu);
       acc.walls += f.walls;
       acc.fluids += f.fluids;
       grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
-      m = 0;
     };
-    const double r2_max = r2_max_, x = s.x, z = s.z;
-    const Index self_index = s.a;
-    const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(s.a));
-    for (int k = 0; k < rows.count; ++k) {
-      if constexpr (Wall::walls_as_fluid) {
-        // the candidates within the support, in SIMD (append_in_support), a chunk at a time
-        constexpr int chunk = 32;
-        for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
-          const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
-          if (m + chunk + lanes > capacity) flush();  // room for a whole chunk and its last store
-          m = append_in_support(V.x, V.z, x, z, r2_max, self_index, lo, hi, nb, m);
-        }
-      } else {
+    if constexpr (Wall::walls_as_fluid) {
+      for_each_batch(V, cells, s.a, take);
+    } else {
+      constexpr int capacity = 128;
+      Index nb[capacity];
+      int m = 0;
+      auto flush = [&] {
+        while (m % lanes) nb[m++] = s.a;  // padding
+        take(nb, m);
+        m = 0;
+      };
+      const double r2_max = r2_max_, x = s.x, z = s.z;
+      const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(s.a));
+      for (int k = 0; k < rows.count; ++k)
         for (int b = rows.first[k]; b < rows.last[k]; ++b) {
           const double rx = x - V.x[b], rz = z - V.z[b];
           if (rx * rx + rz * rz >= r2_max || b == s.a) continue;
@@ -388,8 +384,31 @@ class WcsphScheme final : public Scheme {
           nb[m++] = b;
           if (m == capacity) flush();
         }
-      }
+      flush();
     }
+  }
+
+  // Particle a's neighbours within the support (a itself left out), gathered from its rows in
+  // SIMD (append_in_support) a chunk at a time into lists padded with a to whole blocks of
+  // `lanes`; take(nb, m) sums each list (several when they are long, one possibly empty).
+  template <class Take>
+  void for_each_batch(const ParticleView& V, const grid::CellList& cells, Index a, Take&& take) const {
+    constexpr int capacity = 128, chunk = 32;  // capacity a multiple of lanes
+    Index nb[capacity];
+    int m = 0;
+    auto flush = [&] {
+      while (m % lanes) nb[m++] = a;  // padding
+      take(static_cast<const Index*>(nb), m);
+      m = 0;
+    };
+    const double r2_max = r2_max_, x = V.x[a], z = V.z[a];
+    const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(a));
+    for (int k = 0; k < rows.count; ++k)
+      for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
+        const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
+        if (m + chunk + lanes > capacity) flush();  // room for a whole chunk and its last store
+        m = append_in_support(V.x, V.z, x, z, r2_max, a, lo, hi, nb, m);
+      }
     flush();
   }
 
@@ -421,8 +440,7 @@ class WcsphScheme final : public Scheme {
   }
 
   // δ-SPH diffusion: every fluid particle's renormalised density gradient over its fluid
-  // neighbours, before the pair loop that reads it for both particles of a pair. The
-  // neighbours are gathered as fluid_rates gathers them, the sums in SIMD over the list.
+  // neighbours, before the pair loop that reads it for both particles of a pair.
   void density_gradient(const Particles& P, const grid::CellList& cells) {
     const int n = static_cast<int>(P.size());
     const int indexed = static_cast<int>(cells.indexed());
@@ -433,27 +451,11 @@ class WcsphScheme final : public Scheme {
     for (int a = 0; a < n; ++a) rho_star_[a] = P.rho[a] - diff_.column(P.z[a]);
     ParticleView V = view(P);
     V.rho_star = rho_star_.data();
-    const double r2_max = r2_max_;
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < indexed; ++a) {
       if (P.kind[a] != Kind::fluid) continue;
-      constexpr int capacity = 128, chunk = 32;
-      Index nb[capacity];
-      int m = 0;
       typename Diffusion::GradientSums sums;
-      auto flush = [&] {
-        while (m % lanes) nb[m++] = a;  // padding
-        gradient_sums(V, a, nb, m, sums);
-        m = 0;
-      };
-      const grid::CellList::Rows rows = cells.rows_of(cells.cell_at(a));
-      for (int k = 0; k < rows.count; ++k)
-        for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
-          const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
-          if (m + chunk + lanes > capacity) flush();
-          m = append_in_support(V.x, V.z, V.x[a], V.z[a], r2_max, a, lo, hi, nb, m);
-        }
-      flush();
+      for_each_batch(V, cells, a, [&](const Index* nb, int m) { gradient_sums(V, a, nb, m, sums); });
       diff_.gradient(sums, grho_x_[a], grho_z_[a]);
     }
   }
