@@ -54,7 +54,7 @@ EstimateComparison compare_with_estimate(const cases::CaseConfig& c, const RunRe
 // dam break.
 double expected_rate(const sph::SolverConfig& s) {
   double rate = 8.5e6;
-  if (s.density == sph::DensityTreatment::antuono2010 || s.renormalise_where_cut) rate *= 0.96 / 1.42;  // + the gradient pass (20 mm flume)
+  if (s.density == sph::DensityTreatment::antuono2010 || s.renormalise_where_cut) rate *= 0.96 / 1.10;  // + the gradient's sums in the pair loop (20 mm flume)
   else if (s.density == sph::DensityTreatment::molteni2009 || s.density == sph::DensityTreatment::fourtakas2019) rate *= 0.96;
   if (s.xsph_eps > 0) rate *= 0.89;
   if (s.viscosity == sph::ViscosityType::laminar_sps) rate *= 0.72;

@@ -69,9 +69,10 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c, co
     arr("id", as_doubles(P.id), "1");
     arr("moving", as_doubles(P.moving), "1 paddle, 0 fixed");
     arr("rest_x", P.rest_x, "m");
-    if (P.tau_xx.size() == n) {  // SPS: the lagged stress, so that a restart continues bit for bit
-      arr("tau_xx", P.tau_xx, "m^2/s^2"); arr("tau_xz", P.tau_xz, "m^2/s^2"); arr("tau_zz", P.tau_zz, "m^2/s^2");
-    }
+    // the lagged fields (SPS stress, density gradient), so that a restart continues bit for bit
+    const auto lag = sph::lagged(P);
+    for (std::size_t k = 0; k < lag.size(); ++k)
+      if (lag[k]->size() == n) arr(sph::lagged_fields[k].name, *lag[k], sph::lagged_fields[k].units);
     // what the integrator carries between steps (sph/integrator.hpp), and the step it allows
     for (std::size_t k = 0; k < P.carried.size(); ++k) arr(("carried_" + std::to_string(k)).c_str(), P.carried[k], "integrator's");
     f.set_attribute("/", "carried_dt_s", P.carried_dt);
@@ -134,10 +135,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     const auto kind = arr("kind"), id = arr("id"), moving = arr("moving");
     for (const std::vector<double>* v : std::initializer_list<const std::vector<double>*>{&P.z, &P.u, &P.w, &P.rho, &P.m, &P.nx, &P.nz, &P.rest_x, &kind, &id, &moving})
       if (v->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
-    if (f.has("particles/tau_xx")) {
-      P.tau_xx = arr("tau_xx"); P.tau_xz = arr("tau_xz"); P.tau_zz = arr("tau_zz");
-      for (const std::vector<double>* v : {&P.tau_xx, &P.tau_xz, &P.tau_zz})
-        if (v->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
+    const auto lag = sph::lagged(P);
+    for (std::size_t k = 0; k < lag.size(); ++k) {
+      if (!f.has(std::string("particles/") + sph::lagged_fields[k].name)) continue;
+      *lag[k] = arr(sph::lagged_fields[k].name);
+      if (lag[k]->size() != n) throw CheckpointError(file.string() + ": particle arrays of different lengths (damaged)");
     }
     for (std::size_t k = 0; f.has("particles/carried_" + std::to_string(k)); ++k) {
       P.carried.push_back(arr(("carried_" + std::to_string(k)).c_str()));

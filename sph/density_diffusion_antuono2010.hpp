@@ -45,23 +45,31 @@ struct DensityDiffusionAntuono2010 {
   // none), the gradient is zero: the term then is Fourtakas' there.
   static constexpr double det_min = 0.01;
 
-  // rho^H(z), once per particle
-  double column(double z) const {
-    return rho0 * std::pow(std::max(0.0, 1.0 + g_over_c0sq_gamma * (still_level - z)), inv_gamma);
+  // rho^H(z) = rho0 x^(1/γ), once per particle
+  double column_base(double z) const { return std::max(0.0, 1.0 + g_over_c0sq_gamma * (still_level - z)); }
+  double column(double z) const { return rho0 * std::pow(column_base(z), inv_gamma); }
+  // The same for γ = 7 without std::pow, which does not vectorise: Newton's method on y^7 = x
+  // from the series' first term, four steps to round-off where column7_holds (x within
+  // 0.5..1.5: down to the bed wherever c0 >= 3.8 sqrt(g d), as weak compressibility needs anyway).
+  static bool column7_holds(double x) { return x > 0.5 && x < 1.5; }
+  double column7(double x) const {
+    double y = 1.0 + (x - 1.0) * (1.0 / 7.0);
+    for (int k = 0; k < 4; ++k) {
+      const double y3 = y * y * y, y6 = y3 * y3;
+      y -= (y6 * y - x) / (7.0 * y6);
+    }
+    return rho0 * y;
   }
 
-  // The sums of one particle's renormalised gradient; add() once per fluid neighbour b, with
-  // r_ab = r_a - r_b, ∇_a W_ab = r_ab F, VF = V_b F and d = rho*_b - rho*_a (inlined
-  // into the scheme's SIMD loop).
-  struct GradientSums {
-    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
-  };
+  // One particle's renormalised gradient from its sums (DensityGradientSums); add() once per
+  // fluid neighbour b, with r_ab = r_a - r_b, ∇_a W_ab = r_ab F, VF = V_b F and
+  // d = rho*_b - rho*_a (inlined into the scheme's SIMD loops).
   static void add(double VF, double rx, double rz, double d, double& mxx, double& mxz, double& mzz, double& gx, double& gz) {
     // (r_b - r_a) ⊗ ∇_a W V_b = -(r_ab ⊗ r_ab) F V_b: symmetric
     mxx -= rx * rx * VF; mxz -= rx * rz * VF; mzz -= rz * rz * VF;
     gx += d * rx * VF; gz += d * rz * VF;
   }
-  void gradient(const GradientSums& s, double& gx, double& gz) const {
+  void gradient(const DensityGradientSums& s, double& gx, double& gz) const {
     const double det = s.mxx * s.mzz - s.mxz * s.mxz;
     if (!(det >= det_min) || det > det_full) { gx = gz = 0.0; return; }
     const double inv = 1.0 / det;

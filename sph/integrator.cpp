@@ -13,7 +13,7 @@ double Integrator::evaluate(Particles& P, grid::CellList& cells, Scheme& scheme)
   resorted_ = sort_by_cell(P, cells, skip_, order_);
   scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
-  adopt_stress(P, rates_);
+  adopt_lagged(P, rates_);
   if (cfg_.fixed_dt > 0.0) return cfg_.fixed_dt;
   const double dt_f = rates_.acc_max > 0 ? std::sqrt(cfg_.h / rates_.acc_max) : 1e30;
   ++evaluations_;

@@ -21,6 +21,12 @@ struct ParticleView {
   const double* rho_star = nullptr;                    // rho minus the still water's column (δ-SPH diffusion only)
 };
 
+// The sums of one particle's renormalised density gradient (δ-SPH diffusion): the matrix
+// Σ_b (r_b - r_a) ⊗ ∇_a W_ab V_b (symmetric: xx, xz, zz) and Σ_b (rho*_b - rho*_a) ∇_a W_ab V_b.
+struct DensityGradientSums {
+  double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+};
+
 struct Self {  // particle a
   int a;
   double x, z, u, w, rho, p, prho2, cs, inv_rho;

@@ -41,7 +41,7 @@ void permute_array(std::vector<double>& a, const std::vector<int>& order, std::v
 
 void Particles::permute(const std::vector<int>& order) {
   for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) apply(*a, order, scratch_);
-  for (auto* a : {&tau_xx, &tau_xz, &tau_zz})
+  for (auto* a : lagged(*this))
     if (a->size() == size()) apply(*a, order, scratch_);
   for (auto& a : carried)
     if (a.size() == size()) apply(a, order, scratch_);
@@ -51,7 +51,8 @@ void Particles::permute(const std::vector<int>& order) {
 }
 
 void Particles::shrink_to_fit() {
-  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x, &tau_xx, &tau_xz, &tau_zz}) a->shrink_to_fit();
+  for (auto* a : {&x, &z, &u, &w, &rho, &m, &nx, &nz, &rest_x}) a->shrink_to_fit();
+  for (auto* a : lagged(*this)) a->shrink_to_fit();
   for (auto& a : carried) a.shrink_to_fit();
   kind.shrink_to_fit(); id.shrink_to_fit(); moving.shrink_to_fit();
 }

@@ -2,6 +2,7 @@
 // Particles as structure-of-arrays. Fluid and boundary particles live in one set, told
 // apart by `kind`, so a single cell list serves every interaction; the arrays are
 // re-sorted by cell every few steps so that neighbours are close in memory.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct Particles {
   // two). Empty without SPS, and empty means "not known yet": the scheme then computes it
   // from the current state with a pass of its own.
   std::vector<double> tau_xx, tau_xz, tau_zz;
+  // The renormalised gradient of rho - rho^H(z) (kg/m^4) from the previous evaluation, for the
+  // next one's δ-SPH diffusion: the same lag, so the gradient's sums ride in the pair loop.
+  // Empty without it, and empty means "not known yet", as for the stress.
+  std::vector<double> grho_x, grho_z;
   // What the integrator carries from one step to the next (sph/integrator.hpp: Verlet's
   // u, w, rho one step back; the leapfrog's last rates and the step they allow), kept beside
   // the particles so that it follows every re-sort and goes into checkpoints. Empty means
@@ -88,6 +93,7 @@ struct Rates {
   std::vector<double> ax, az, drho;
   std::vector<double> xu, xw;  // XSPH velocity correction (zero when XSPH is off)
   std::vector<double> tau_xx, tau_xz, tau_zz;  // SPS: the stress this evaluation's gradient gives (else empty)
+  std::vector<double> grho_x, grho_z;          // δ-SPH diffusion: this evaluation's density gradient (else empty)
   double acc_max = 0;          // max |a| over fluid particles
   double dt_cv_min = 0;        // min h / (c + max_b |h u_ab.r_ab / (r_ab^2 + eta^2)|)
   // sizes only: the evaluation writes every entry (a serial zero fill here would keep the
@@ -97,10 +103,25 @@ struct Rates {
   }
 };
 
-// After an evaluation: the stress it computed becomes the particles' (used by the next one).
-inline void adopt_stress(Particles& P, Rates& R) {
-  if (R.tau_xx.size() != P.size()) return;
-  P.tau_xx.swap(R.tau_xx); P.tau_xz.swap(R.tau_xz); P.tau_zz.swap(R.tau_zz);
+// The fields an evaluation computes for the next one (Particles' and Rates' members of these
+// names), with their names and units in checkpoints.
+struct LaggedField {
+  const char* name;
+  const char* units;
+};
+inline constexpr LaggedField lagged_fields[] = {
+    {"tau_xx", "m^2/s^2"}, {"tau_xz", "m^2/s^2"}, {"tau_zz", "m^2/s^2"}, {"grho_x", "kg/m^4"}, {"grho_z", "kg/m^4"}};
+template <class T>  // Particles or Rates, in lagged_fields' order
+auto lagged(T& t) {
+  return std::array<decltype(&t.tau_xx), 5>{&t.tau_xx, &t.tau_xz, &t.tau_zz, &t.grho_x, &t.grho_z};
+}
+
+// After an evaluation: the lagged fields it computed become the particles' (used by the next one).
+inline void adopt_lagged(Particles& P, Rates& R) {
+  const auto p = lagged(P);
+  const auto r = lagged(R);
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (r[k]->size() == P.size()) p[k]->swap(*r[k]);
 }
 
 }  // namespace surfsph::sph

@@ -43,8 +43,8 @@ void Simulation::rollback() {
   const Integrator::State& s = integrator_->state_before();
   if (s.x.size() != P_.size()) return;  // no step taken yet
   P_.x = s.x; P_.z = s.z; P_.u = s.u; P_.w = s.w; P_.rho = s.rho;
-  // the stress came from the failed step: recomputed from the restored state when needed
-  P_.tau_xx.clear(); P_.tau_xz.clear(); P_.tau_zz.clear();
+  // the lagged fields came from the failed step: recomputed from the restored state when needed
+  for (auto* a : lagged(P_)) a->clear();
   Integrator::forget_history(P_);
   for (const LostParticle& l : report_.lost)
     for (std::size_t a = 0; a < P_.size(); ++a)

@@ -51,7 +51,7 @@ double SymplecticIntegrator::step(Particles& P, grid::CellList& cells, Scheme& s
   }
   scheme.prepare_walls(P, cells);
   scheme.evaluate(P, cells, rates_);
-  adopt_stress(P, rates_);
+  adopt_lagged(P, rates_);
   // the paddle's motion once per stage, not once per paddle particle (a sea sums hundreds of components)
   const double paddle_x_dt = paddle ? paddle->position(t + dt) : 0.0, paddle_u_dt = paddle ? paddle->velocity(t + dt) : 0.0;
 #pragma omp parallel for schedule(static)

@@ -68,8 +68,18 @@ class WcsphScheme final : public Scheme {
     R.resize(n);
     ParticleView V = view(P);
     if constexpr (needs_density_gradient) {
-      density_gradient(P, cells);
-      V.grho_x = grho_x_.data(); V.grho_z = grho_z_.data(); V.rho_star = rho_star_.data();
+      remove_column(P);
+      V.rho_star = rho_star_.data();
+      R.grho_x.resize(n); R.grho_z.resize(n);
+      // the gradient of the previous evaluation (lagged by one, as the stress; its sums ride in
+      // the pair loop); a first evaluation, a restart without it or a rollback gets it from a
+      // pass of its own over this state
+      if (P.grho_x.size() != P.size() || P.grho_z.size() != P.size()) {
+        density_gradient(P, cells);
+        V.grho_x = grho_x_.data(); V.grho_z = grho_z_.data();
+      } else {
+        V.grho_x = P.grho_x.data(); V.grho_z = P.grho_z.data();
+      }
     }
     std::vector<double> boot_xx, boot_xz, boot_zz;  // SPS: a first evaluation's stress (else empty)
     if constexpr (has_stress) {
@@ -240,13 +250,14 @@ class WcsphScheme final : public Scheme {
     for (int a = 0; a < n; ++a) {
       const Kind ka = P.kind[a];
       if constexpr (has_stress) { R.tau_xx[a] = R.tau_xz[a] = R.tau_zz[a] = nu_t_[a] = 0.0; }
+      if constexpr (needs_density_gradient) { R.grho_x[a] = R.grho_z[a] = 0.0; }
       if (ka == Kind::lost || a >= indexed || (ka == Kind::wall && !Wall::wall_density_evolves)) {
         R.ax[a] = R.az[a] = R.drho[a] = R.xu[a] = R.xw[a] = 0.0;  // no rates (R is not zero-filled)
         continue;
       }
       const Self s{a, P.x[a], P.z[a], P.u[a], P.w[a], P.rho[a], p_[a], prho2_[a], cs_[a], inv_rho_[a]};
       Acc acc;
-      VelocityGradient grad;
+      Gradients grad;
       if (ka == Kind::wall) wall_rates(V, s, cells, n, acc);
       else fluid_rates(V, s, cells, acc, grad);
       R.drho[a] = acc.drho;
@@ -263,6 +274,7 @@ class WcsphScheme final : public Scheme {
         dt_cv = std::min(dt_cv, h_ / (s.cs + acc.mu_max));
         if constexpr (has_stress)
           visc_.sps.stress(grad.ux, grad.uz, grad.wx, grad.wz, R.tau_xx[a], R.tau_xz[a], R.tau_zz[a], nu_t_[a]);
+        if constexpr (needs_density_gradient) diff_.gradient(grad.rho, R.grho_x[a], R.grho_z[a]);
       } else {
         R.ax[a] = R.az[a] = R.xu[a] = R.xw[a] = 0.0;  // a wall: continuity only
       }
@@ -271,9 +283,12 @@ class WcsphScheme final : public Scheme {
     R.dt_cv_min = dt_cv;
   }
 
-  // The velocity gradient of a fluid particle over all its neighbours: sum_b V_b (u_b - u_a) grad_a W.
-  struct VelocityGradient {
+  // What a fluid particle's pair loop sums for the next evaluation: the velocity gradient over
+  // all its neighbours, sum_b V_b (u_b - u_a) grad_a W (SPS), and the renormalised density
+  // gradient's sums over its fluid neighbours (δ-SPH diffusion).
+  struct Gradients {
     double ux = 0, uz = 0, wx = 0, wz = 0;
+    DensityGradientSums rho;
   };
 
   // SIMD width of the pair loops (4 doubles: one AVX2 register). Neighbour lists are padded
@@ -297,6 +312,7 @@ class WcsphScheme final : public Scheme {
   // The sums of one fluid particle over a list of neighbours.
   struct FluidSums {
     double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0, fluids = 0;
+    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
   };
 
   // Fluid particle a against the neighbours nb[0, m) (m a multiple of `lanes`; entries equal
@@ -314,7 +330,9 @@ class WcsphScheme final : public Scheme {
     const Xsph xsph = xsph_;
     const Index a = s.a;
     double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0, fluids = 0;
-#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz, walls, fluids) reduction(max : mu)
+    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+    const double rho_star_a = needs_density_gradient ? V.rho_star[a] : 0.0;
+#pragma omp simd reduction(+ : ax, az, drho, xu, xw, gux, guz, gwx, gwz, walls, fluids, mxx, mxz, mzz, gx, gz) reduction(max : mu)
     for (int j = 0; j < m; ++j) {
       const Index b = nb[j];
       const double rx = s.x - V.x[b], rz = s.z - V.z[b], r2 = rx * rx + rz * rz;
@@ -343,14 +361,16 @@ class WcsphScheme final : public Scheme {
         const double VF = V.vol[b] * q.F;
         gux -= q.ux * VF * rx; guz -= q.ux * VF * rz; gwx -= q.uz * VF * rx; gwz -= q.uz * VF * rz;
       }
+      if constexpr (needs_density_gradient)  // over fluid neighbours, for the next evaluation's diffusion
+        Diffusion::add(fl * V.vol[b] * q.F, rx, rz, V.rho_star[b] - rho_star_a, mxx, mxz, mzz, gx, gz);
     }
-    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls, fluids};
+    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls, fluids, mxx, mxz, mzz, gx, gz};
   }
 
   // Fluid particle a: its neighbours within the support, gathered from its rows into a short
   // list (append_in_support), then their terms in SIMD over the list (fluid_sums).
   void fluid_rates(const ParticleView& V, const Self& s, const grid::CellList& cells, Acc& acc,
-                   VelocityGradient& grad) const {
+                   Gradients& grad) const {
     auto take = [&](const Index* nb, int m) {
       const FluidSums f = fluid_sums(V, s, nb, m);
       acc.ax += f.ax; acc.az += f.az; acc.drho += f.drho; acc.xu += f.xu; acc.xw += f.xw;
@@ -358,6 +378,9 @@ class WcsphScheme final : public Scheme {
       acc.walls += f.walls;
       acc.fluids += f.fluids;
       grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
+      if constexpr (needs_density_gradient) {
+        grad.rho.mxx += f.mxx; grad.rho.mxz += f.mxz; grad.rho.mzz += f.mzz; grad.rho.gx += f.gx; grad.rho.gz += f.gz;
+      }
     };
     if constexpr (Wall::walls_as_fluid) {
       for_each_batch(V, cells, s.a, take);
@@ -439,22 +462,38 @@ class WcsphScheme final : public Scheme {
     }
   }
 
-  // δ-SPH diffusion: every fluid particle's renormalised density gradient over its fluid
-  // neighbours, before the pair loop that reads it for both particles of a pair.
+  // δ-SPH diffusion: rho* = rho - rho^H(z), once per particle.
+  void remove_column(const Particles& P) {
+    const int n = static_cast<int>(P.size());
+    rho_star_.resize(n);
+    const Diffusion diff = diff_;
+    const double* __restrict rho = P.rho.data();
+    const double* __restrict z = P.z.data();
+    double* __restrict out = rho_star_.data();
+    if (eos_.gamma != 7.0) {
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < n; ++a) out[a] = rho[a] - diff.column(z[a]);
+      return;
+    }
+#pragma omp parallel for simd schedule(static)
+    for (int a = 0; a < n; ++a) out[a] = rho[a] - diff.column7(diff.column_base(z[a]));
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)  // far above the still level (a splash), std::pow
+      if (!Diffusion::column7_holds(diff.column_base(z[a]))) out[a] = rho[a] - diff.column(z[a]);
+  }
+  // δ-SPH diffusion without a lagged gradient: every fluid particle's renormalised gradient of
+  // rho* (remove_column first) over its fluid neighbours, in a pass before the pair loop.
   void density_gradient(const Particles& P, const grid::CellList& cells) {
     const int n = static_cast<int>(P.size());
     const int indexed = static_cast<int>(cells.indexed());
     grho_x_.assign(n, 0.0);
     grho_z_.assign(n, 0.0);
-    rho_star_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (int a = 0; a < n; ++a) rho_star_[a] = P.rho[a] - diff_.column(P.z[a]);
     ParticleView V = view(P);
     V.rho_star = rho_star_.data();
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < indexed; ++a) {
       if (P.kind[a] != Kind::fluid) continue;
-      typename Diffusion::GradientSums sums;
+      DensityGradientSums sums;
       for_each_batch(V, cells, a, [&](const Index* nb, int m) { gradient_sums(V, a, nb, m, sums); });
       diff_.gradient(sums, grho_x_[a], grho_z_[a]);
     }
@@ -545,7 +584,7 @@ class WcsphScheme final : public Scheme {
   std::vector<double> vol_, inv_rho_;  // m/rho, 1/rho
   std::vector<double> fluid_;          // 1 fluid, 0 otherwise
   std::vector<double> nu_t_;           // SPS: eddy viscosity (empty without it)
-  std::vector<double> grho_x_, grho_z_, rho_star_;  // δ-SPH diffusion: renormalised gradient of rho - rho^H(z), and rho - rho^H(z)
+  std::vector<double> grho_x_, grho_z_, rho_star_;  // δ-SPH diffusion: a boot pass's gradient of rho - rho^H(z), and rho - rho^H(z)
   std::vector<std::uint8_t> near_wall_;  // a wall particle within the support at the last evaluation (mDBC)
   std::vector<std::uint8_t> isolated_;   // a fluid particle with no fluid neighbour at the last evaluation (mDBC)
 };

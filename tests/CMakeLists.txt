@@ -14,7 +14,11 @@ foreach(t kernels cell_list eos conservation boundary cases cli series_file grid
         docs_commands)
   add_executable(test_${t} test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE surfsph_testing GTest::gtest_main)
-  gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(props TIMEOUT 600)
+  if(t STREQUAL "restart")  # its tests share one reference run's folder (reference_run): one at a time under ctest -j
+    list(APPEND props RESOURCE_LOCK restart_reference)
+  endif()
+  gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endforeach()
 add_dependencies(test_cli surfsph)
 add_dependencies(test_restart surfsph)

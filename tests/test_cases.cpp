@@ -146,7 +146,8 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
 }
 
 // `surfsph check`'s cost estimate against measured runs (docs/performance.md): the 10 mm flume
-// (laminar + SPS, Fourtakas diffusion) runs at 5.5-6.4 M force evaluations/s on 2 threads;
+// (laminar + SPS, Fourtakas diffusion) runs at 5.5-6.4 M force evaluations/s on 2 threads, and
+// 1.103x slower a step with the renormalised gradient where the support is cut (as shipped);
 // the 20 mm flume (h = 1.72 dx, mDBC, CFL 0.3, symplectic) took 28 720 steps to t = 14.52 s
 // after 1 847 of settling. The estimate counts steps at rest, a lower bound: the breaking
 // waves' speeds and accelerations shorten the step by about a tenth. The plain dam-break
@@ -154,7 +155,11 @@ TEST(Flume, CoarseSF05WaveHeightAtG1) {
 TEST(Estimate, CostFollowsTheScheme) {
   cases::CaseConfig flume = surfsph::testing::load_project_case("sf05.toml");
   const app::CaseEstimate e = app::estimate(flume);
-  EXPECT_NEAR(e.rate, 5.9e6, 0.05 * 5.9e6);
+  ASSERT_TRUE(flume.solver.renormalise_where_cut);
+  EXPECT_NEAR(e.rate, 5.9e6 / 1.103, 0.05 * 5.9e6 / 1.103);
+  cases::CaseConfig fourtakas = flume;
+  fourtakas.solver.renormalise_where_cut = false;
+  EXPECT_NEAR(app::estimate(fourtakas).rate, 5.9e6, 0.05 * 5.9e6);
   EXPECT_NEAR(e.wall_s, e.force_evaluations / e.rate, 1e-6 * e.wall_s);
   const cases::CaseConfig coarse = cases::load_case(surfsph::testing::source_path("cases/sf05.toml"),
                                                     {"sph.dx=0.02", "time.t_end=14.52", "time.integrator=\"symplectic\""});

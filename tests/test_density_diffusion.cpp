@@ -132,5 +132,61 @@ TEST(DensityDiffusion, StillWaterFeelsNoneWithTheColumnRemovedAsAField) {
   EXPECT_LT(worst[2], 1e-8 * worst[0]);
 }
 
+// δ-SPH's gradient lags one force evaluation, as the SPS stress does: an evaluation uses the
+// gradient the previous one left in the particles and leaves its own (summed in its pair loop).
+// A first evaluation computes it from its own state, so on a linear field it is round-off; so
+// is the next one, with the gradient the first left. After the field's slope doubles, the next
+// evaluation still removes the old slope only (a rate), and leaves the new one: the one after
+// is round-off again, as is a fresh evaluation without a stored gradient.
+TEST(DensityDiffusion, TheGradientLagsOneEvaluation) {
+  Block block;
+  block.jitter = 0.05;
+  const double x1 = block.x1, z1 = block.z1, rho0 = block.rho0;
+  SolverConfig cfg = block.config(0.0);
+  cfg.density = DensityTreatment::antuono2010;
+  auto rho_of = [&](double x, double z) { return rho0 * (1.0 + 0.01 * x / x1 - 0.004 * z / z1); };
+  Particles P;
+  double s = 0;
+  block.evaluate(cfg, rho_of, P, s);  // the block, in the cell list's order (its rates not adopted)
+  auto scheme = make_scheme(cfg);
+  grid::CellList cells({-2 * s, -2 * s, x1 + 2 * s, z1 + 2 * s}, 0.5 * s * 1.05, 2);
+  std::vector<std::uint8_t> skip;
+  std::vector<int> order;
+  sort_by_cell(P, cells, skip, order);  // in order already: the same particles as R1's
+  ASSERT_TRUE(P.grho_x.empty());
+  auto largest = [](const Rates& R) {
+    double w = 0;
+    for (double v : R.drho) w = std::max(w, std::abs(v));
+    return w;
+  };
+  // the scale: Fourtakas' rate on this field (no gradient)
+  SolverConfig fourtakas = cfg;
+  fourtakas.density = DensityTreatment::fourtakas2019;
+  Rates RF;
+  make_scheme(fourtakas)->evaluate(P, cells, RF);
+  const double scale = largest(RF);
+  Rates R2, R3, R4, R5;
+  scheme->evaluate(P, cells, R2);  // fresh
+  adopt_lagged(P, R2);
+  ASSERT_EQ(P.grho_x.size(), P.size());
+  const double gx = 0.01 * rho0 / x1, gz = -0.004 * rho0 / z1;
+  double worst_g = 0;
+  for (std::size_t a = 0; a < P.size(); ++a) worst_g = std::max({worst_g, std::abs(P.grho_x[a] - gx), std::abs(P.grho_z[a] - gz)});
+  EXPECT_LT(worst_g, 1e-9 * std::abs(gx)) << "the pair loop's gradient of a linear field";
+  scheme->evaluate(P, cells, R3);  // with the stored gradient
+  EXPECT_LT(largest(R2), 1e-9 * scale);
+  EXPECT_LT(largest(R3), 1e-9 * scale);
+  adopt_lagged(P, R3);
+  for (std::size_t a = 0; a < P.size(); ++a) P.rho[a] = 2.0 * P.rho[a] - rho0;  // twice the slope
+  scheme->evaluate(P, cells, R4);  // the old slope's gradient
+  adopt_lagged(P, R4);
+  std::printf("  largest |drho/dt| (kg/m^3/s): Fourtakas %.3g; δ-SPH fresh %.3g, lagged %.3g; the slope doubled, lagged %.3g",
+              scale, largest(R2), largest(R3), largest(R4));
+  EXPECT_GT(largest(R4), 0.5 * scale) << "the lagged gradient was not used";  // it is Molteni's rate of the old field
+  scheme->evaluate(P, cells, R5);  // the new slope's
+  std::printf(", then %.3g\n", largest(R5));
+  EXPECT_LT(largest(R5), 1e-9 * scale);
+}
+
 }  // namespace
 }  // namespace surfsph::sph

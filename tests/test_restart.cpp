@@ -31,10 +31,12 @@ const std::string kCase = surfsph::testing::source_path("cases/dambreak_lobovsky
 // 20 mm, 0.3 s (about 2 000 steps, ~1.5 s on one core), a checkpoint every 110 steps (not a
 // multiple of the re-sorting period, 20), a grid series beside the .vti files, and the online
 // phase statistics of the grid over a nominal 0.05 s period (their sums go into checkpoints),
-// and laminar + SPS viscosity, whose stress lags one evaluation and so is state a restart needs;
+// and laminar + SPS viscosity and Fourtakas' density diffusion renormalised where the support is
+// cut, whose stress and density gradient lag one evaluation and so are state a restart needs;
 // the overturn recorder over the whole tank (breaking.csv, its rows in the checkpoint)
 const std::string kSets =
-    " --set sph.dx=0.02 --set sph.viscosity='\"laminar+sps\"' --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
+    " --set sph.dx=0.02 --set sph.viscosity='\"laminar+sps\"'"
+    " --set sph.density='\"fourtakas2019\"' --set sph.renormalise_where_cut=true --set time.t_end=0.3 --set checkpoint.interval_steps=110 --set grid.interval=0.01"
     " --set turbulence.grid=true --set turbulence.period=0.05 --set turbulence.bins=10 --set turbulence.start=0.1"
     " --set 'breaking.window=[0.0, 1.61, 0.0, 0.6]' --set breaking.interval=0.005";
 
@@ -114,6 +116,9 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(ca.particles.tau_xx, cb.particles.tau_xx);
   EXPECT_EQ(ca.particles.tau_xz, cb.particles.tau_xz);
   EXPECT_EQ(ca.particles.tau_zz, cb.particles.tau_zz);
+  EXPECT_EQ(ca.particles.grho_x.size(), ca.particles.size()) << "the density gradient is in the checkpoint";
+  EXPECT_EQ(ca.particles.grho_x, cb.particles.grho_x);
+  EXPECT_EQ(ca.particles.grho_z, cb.particles.grho_z);
   for (const char* h5 : {"gauges.h5", "grid.h5"}) {
     std::map<std::string, grid::SeriesData> da, db;
     collect(grid::SeriesReader(a / h5), "/", da);
@@ -147,7 +152,8 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
   }
 }
 
-// The uninterrupted reference, made once.
+// The uninterrupted reference, made once per process in one folder: ctest runs this file's
+// tests one at a time (RESOURCE_LOCK in tests/CMakeLists.txt), so that two never write it at once.
 const fs::path& reference_run() {
   static const fs::path out = [] {
     const fs::path dir = surfsph::testing::scratch_dir("restart_reference") / "run";

@@ -202,7 +202,7 @@ TEST(Sps, StressLagsOneEvaluation) {
   sph::Rates R1, R2, R3, R4;
   EXPECT_TRUE(P.tau_xz.empty());
   scheme->evaluate(P, cells, R1);
-  sph::adopt_stress(P, R1);
+  sph::adopt_lagged(P, R1);
   ASSERT_EQ(P.tau_xz.size(), P.size());
   for (std::size_t a = 0; a < P.size(); ++a)
     if (interior(a)) {
@@ -212,11 +212,11 @@ TEST(Sps, StressLagsOneEvaluation) {
   EXPECT_EQ(R1.ax, R2.ax);
   EXPECT_EQ(R1.az, R2.az);
   EXPECT_EQ(R1.drho, R2.drho);
-  sph::adopt_stress(P, R2);
+  sph::adopt_lagged(P, R2);
   for (double& u : P.u) u *= 2.0;
   const std::vector<double> tau_before = P.tau_xz;
   scheme->evaluate(P, cells, R3);  // uses tau_before
-  sph::adopt_stress(P, R3);
+  sph::adopt_lagged(P, R3);
   for (std::size_t a = 0; a < P.size(); ++a)
     if (interior(a)) {
       EXPECT_NEAR(P.tau_xz[a] / (4.0 * txz_exact), 1.0, 0.07) << a;
