@@ -25,6 +25,10 @@ struct ParticleView {
 // Σ_b (r_b - r_a) ⊗ ∇_a W_ab V_b (symmetric: xx, xz, zz) and Σ_b (rho*_b - rho*_a) ∇_a W_ab V_b.
 struct DensityGradientSums {
   double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+  DensityGradientSums& operator+=(const DensityGradientSums& o) {
+    mxx += o.mxx; mxz += o.mxz; mzz += o.mzz; gx += o.gx; gz += o.gz;
+    return *this;
+  }
 };
 
 struct Self {  // particle a

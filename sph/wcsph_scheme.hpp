@@ -312,7 +312,7 @@ class WcsphScheme final : public Scheme {
   // The sums of one fluid particle over a list of neighbours.
   struct FluidSums {
     double ax = 0, az = 0, drho = 0, xu = 0, xw = 0, mu = 0, gux = 0, guz = 0, gwx = 0, gwz = 0, walls = 0, fluids = 0;
-    double mxx = 0, mxz = 0, mzz = 0, gx = 0, gz = 0;
+    DensityGradientSums rho;
   };
 
   // Fluid particle a against the neighbours nb[0, m) (m a multiple of `lanes`; entries equal
@@ -364,7 +364,7 @@ class WcsphScheme final : public Scheme {
       if constexpr (needs_density_gradient)  // over fluid neighbours, for the next evaluation's diffusion
         Diffusion::add(fl * V.vol[b] * q.F, rx, rz, V.rho_star[b] - rho_star_a, mxx, mxz, mzz, gx, gz);
     }
-    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls, fluids, mxx, mxz, mzz, gx, gz};
+    return {ax, az, drho, xu, xw, mu, gux, guz, gwx, gwz, walls, fluids, {mxx, mxz, mzz, gx, gz}};
   }
 
   // Fluid particle a: its neighbours within the support, gathered from its rows into a short
@@ -378,9 +378,7 @@ class WcsphScheme final : public Scheme {
       acc.walls += f.walls;
       acc.fluids += f.fluids;
       grad.ux += f.gux; grad.uz += f.guz; grad.wx += f.gwx; grad.wz += f.gwz;
-      if constexpr (needs_density_gradient) {
-        grad.rho.mxx += f.mxx; grad.rho.mxz += f.mxz; grad.rho.mzz += f.mzz; grad.rho.gx += f.gx; grad.rho.gz += f.gz;
-      }
+      if constexpr (needs_density_gradient) grad.rho += f.rho;
     };
     if constexpr (Wall::walls_as_fluid) {
       for_each_batch(V, cells, s.a, take);
@@ -511,7 +509,7 @@ class WcsphScheme final : public Scheme {
       const double w = b != a ? V.fluid[b] : 0.0;  // fluid neighbours only; padding counts for nothing
       Diffusion::add(w * V.vol[b] * kernel.grad_factor(r), rx, rz, V.rho_star[b] - rho_a, mxx, mxz, mzz, gx, gz);
     }
-    out.mxx += mxx; out.mxz += mxz; out.mzz += mzz; out.gx += gx; out.gz += gz;
+    out += {mxx, mxz, mzz, gx, gz};
   }
 
   // Pressure, P/rho^2 and sound speed once per particle, not once per pair.
