@@ -10,14 +10,19 @@ endif()
 # -O3 without -ffast-math: results must not depend on the thread count, and NaN checks must work.
 # -fno-math-errno and -fno-trapping-math let the pair loop vectorise: they allow computing both
 # sides of a select (errno and FP traps are never used; no value changes, NaN checks still work).
-# The pair loop is SIMD: AVX2 + FMA (x86-64-v3) where the building machine runs it, else
-# x86-64-v2; SURFSPH_MARCH overrides.
+# The pair loop is SIMD: AVX-512 (x86-64-v4: 8 doubles a vector) where the building machine
+# runs it, else AVX2 + FMA (x86-64-v3), else x86-64-v2; SURFSPH_MARCH overrides. Each gives
+# its own bits (the sums' lanes differ); within one build they do not depend on the threads.
 include(CheckCXXSourceRuns)
-set(SURFSPH_MARCH "" CACHE STRING "-march for the build (empty: x86-64-v3 if this machine runs it, else x86-64-v2)")
+set(SURFSPH_MARCH "" CACHE STRING "-march for the build (empty: x86-64-v4, v3 or v2, the best this machine runs)")
 if(SURFSPH_MARCH STREQUAL "")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"avx512cd\") && __builtin_cpu_supports(\"avx512dq\") && __builtin_cpu_supports(\"avx512vl\") ? 0 : 1; }"
+                        SURFSPH_HOST_HAS_AVX512)
   check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
                         SURFSPH_HOST_HAS_AVX2)
-  if(SURFSPH_HOST_HAS_AVX2)
+  if(SURFSPH_HOST_HAS_AVX512)
+    set(SURFSPH_MARCH_RESOLVED x86-64-v4)
+  elseif(SURFSPH_HOST_HAS_AVX2)
     set(SURFSPH_MARCH_RESOLVED x86-64-v3)
   else()
     set(SURFSPH_MARCH_RESOLVED x86-64-v2)
@@ -49,6 +54,11 @@ if(SURFSPH_OPENMP)
 endif()
 
 add_compile_options(-Wall -Wextra)
+if(SURFSPH_MARCH_RESOLVED STREQUAL "x86-64-v4" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 flags its own AVX-512 intrinsics' _mm512_undefined_pd() where Eigen inlines them
+  # (GCC bug 105593, fixed in 13): a false warning by the hundred
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(grid)
 add_subdirectory(sph)

@@ -3,8 +3,9 @@
 // particle arrays), the ones within the support are appended to `nb` in ascending order.
 // With AVX2, four candidates at a time: the in-support test in one vector, then the passing
 // indices packed to the front of the vector (a permutation looked up from the 4-bit mask) and
-// stored at once. The portable loop is the reference (and the path of builds without AVX2);
-// both give the same list (`NeighbourList.*` tests).
+// stored at once; with AVX-512, eight at a time, packed by a compress in a register (a
+// compress straight to memory is microcoded on some CPUs). The portable loop is the reference
+// (and the path of builds without AVX2); all give the same list (`NeighbourList.*` tests).
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -17,8 +18,15 @@ namespace surfsph::sph {
 
 using ListIndex = std::int64_t;  // 64-bit: as wide as the doubles in the SIMD loops over the list
 
+// How far past its last candidate's slot append_in_support may write (its last vector store).
+#if defined(__AVX512F__)
+inline constexpr int append_overrun = 7;
+#else
+inline constexpr int append_overrun = 3;
+#endif
+
 // Appends to nb[m...] every b in [first, last) with (xa - x[b])^2 + (za - z[b])^2 < r2_max and
-// b != self; returns the new length. Writes up to (last - first) + 3 entries past nb[m].
+// b != self; returns the new length. Writes up to (last - first) + append_overrun entries past nb[m].
 inline int append_in_support_portable(const double* x, const double* z, double xa, double za, double r2_max,
                                       ListIndex self, ListIndex first, ListIndex last, ListIndex* nb, int m) {
   for (ListIndex b = first; b < last; ++b) {
@@ -48,7 +56,21 @@ inline constexpr std::array<std::array<std::int32_t, 8>, 16> pack_lanes = [] {
 
 inline int append_in_support(const double* x, const double* z, double xa, double za, double r2_max,
                              ListIndex self, ListIndex first, ListIndex last, ListIndex* nb, int m) {
-#if defined(__AVX2__)
+#if defined(__AVX512F__)
+  const __m512d xa8 = _mm512_set1_pd(xa), za8 = _mm512_set1_pd(za), r2_max8 = _mm512_set1_pd(r2_max);
+  const __m512i self8 = _mm512_set1_epi64(self), iota = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  for (ListIndex b = first; b < last; b += 8) {
+    const __mmask8 valid = last - b >= 8 ? 0xFF : static_cast<__mmask8>((1u << (last - b)) - 1);  // masked loads at the row's end
+    const __m512d rx = _mm512_sub_pd(xa8, _mm512_maskz_loadu_pd(valid, x + b));
+    const __m512d rz = _mm512_sub_pd(za8, _mm512_maskz_loadu_pd(valid, z + b));
+    const __m512d r2 = _mm512_fmadd_pd(rx, rx, _mm512_mul_pd(rz, rz));
+    const __m512i idx = _mm512_add_epi64(_mm512_set1_epi64(b), iota);
+    const __mmask8 in = _mm512_mask_cmp_pd_mask(valid, r2, r2_max8, _CMP_LT_OQ) & _mm512_cmpneq_epi64_mask(idx, self8);
+    _mm512_storeu_si512(nb + m, _mm512_maskz_compress_epi64(in, idx));
+    m += std::popcount(static_cast<unsigned>(in));
+  }
+  return m;
+#elif defined(__AVX2__)
   const __m256d xa4 = _mm256_set1_pd(xa), za4 = _mm256_set1_pd(za), r2_max4 = _mm256_set1_pd(r2_max);
   const __m256i self4 = _mm256_set1_epi64x(self), iota = _mm256_set_epi64x(3, 2, 1, 0);
   auto block = [&](ListIndex b, __m256d xb, __m256d zb, int valid) {

@@ -37,7 +37,7 @@ struct Self {  // particle a
 };
 
 struct Pair {  // r_ab = r_a - r_b, u_ab = u_a - u_b, grad_a W_ab = (rx, rz) * F
-  std::int64_t b;  // 64-bit: the same width as the doubles, so SIMD loops stay 4 lanes wide
+  std::int64_t b;  // 64-bit: the same width as the doubles, so SIMD loops keep one register per double
   double rx, rz, r2, r, F, ux, uz;
   double inv_r2e;  // 1 / (r^2 + eta^2), eta^2 = 0.01 h^2: every 1/r^2 term shares this one division
   double u_dot_r() const { return ux * rx + uz * rz; }

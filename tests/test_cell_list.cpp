@@ -186,9 +186,9 @@ TEST(CellList, RowsStopAtTheHighestPointAndQueriesAboveThemStillFindAll) {
 }
 
 // The solver's neighbour list (sph/neighbour_list.hpp): every candidate range, of every length
-// around the SIMD width (0-41: whole blocks and 1-3 left over), with and without the particle
-// itself in it, gives exactly the brute-force neighbours in ascending order, and writes no
-// further than its documented 3 entries past them.
+// around the SIMD width (0-41: whole blocks of 4 or 8 and every remainder), with and without
+// the particle itself in it, gives exactly the brute-force neighbours in ascending order, and
+// writes no further than its documented append_overrun entries past them.
 TEST(NeighbourList, AppendInSupportEqualsBruteForceForEveryRangeLength) {
   using surfsph::sph::ListIndex;
   std::mt19937 rng(11);
@@ -219,7 +219,7 @@ TEST(NeighbourList, AppendInSupportEqualsBruteForceForEveryRangeLength) {
           EXPECT_EQ(nb[0], 1000);
           EXPECT_EQ(nb[1], 1001);
           for (std::size_t k = 0; k < brute.size(); ++k) EXPECT_EQ(nb[2 + k], brute[k]);
-          for (std::size_t k = 2 + len + 3; k < nb.size(); ++k) EXPECT_EQ(nb[k], guard);
+          for (std::size_t k = 2 + len + surfsph::sph::append_overrun; k < nb.size(); ++k) EXPECT_EQ(nb[k], guard);
           listed += m - 2;
         }
       }
