@@ -18,12 +18,14 @@ namespace surfsph::sph {
 
 using ListIndex = std::int64_t;  // 64-bit: as wide as the doubles in the SIMD loops over the list
 
-// How far past its last candidate's slot append_in_support may write (its last vector store).
+// Doubles in one SIMD register of the build: the width of the list's and the pair loops' blocks.
 #if defined(__AVX512F__)
-inline constexpr int append_overrun = 7;
+inline constexpr int simd_lanes = 8;
 #else
-inline constexpr int append_overrun = 3;
+inline constexpr int simd_lanes = 4;
 #endif
+// How far past its last candidate's slot append_in_support may write (its last vector store).
+inline constexpr int append_overrun = simd_lanes - 1;
 
 // Appends to nb[m...] every b in [first, last) with (xa - x[b])^2 + (za - z[b])^2 < r2_max and
 // b != self; returns the new length. Writes up to (last - first) + append_overrun entries past nb[m].
@@ -37,7 +39,7 @@ inline int append_in_support_portable(const double* x, const double* z, double x
   return m;
 }
 
-#if defined(__AVX2__)
+#if defined(__AVX2__) && !defined(__AVX512F__)
 namespace detail {
 // For each 4-bit mask, the vpermd control that moves the 64-bit lanes whose bit is set to the
 // front, in order (each 64-bit lane is two 32-bit ones).

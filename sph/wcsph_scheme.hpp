@@ -295,11 +295,7 @@ class WcsphScheme final : public Scheme {
   // to whole blocks of it; wall particles' loops run over each row of candidates rounded up
   // to whole blocks (the extra lanes are real particles, a row at the end of the arrays
   // starts early, and count for nothing), so that no scalar remainder loop runs.
-#if defined(__AVX512F__)
-  static constexpr int lanes = 8;
-#else
-  static constexpr int lanes = 4;
-#endif
+  static constexpr int lanes = simd_lanes;
   // 64-bit indices everywhere in a SIMD loop (lists, Pair::b): lanes as wide as the doubles.
   // With any 32-bit index GCC runs the loop 8 wide (two registers per double): a list of 4 mod 8
   // then goes to its scalar remainder loop, and the wall masks widen.
@@ -431,7 +427,7 @@ class WcsphScheme final : public Scheme {
     for (int k = 0; k < rows.count; ++k)
       for (Index lo = rows.first[k]; lo < rows.last[k]; lo += chunk) {
         const Index hi = std::min<Index>(lo + chunk, rows.last[k]);
-        if (m + chunk + append_overrun >= capacity) flush();  // room for a whole chunk and its last store
+        if (m + chunk + lanes > capacity) flush();  // room for a whole chunk and its last store (append_overrun)
         m = append_in_support(V.x, V.z, x, z, r2_max, a, lo, hi, nb, m);
       }
     flush();
